@@ -14,7 +14,9 @@ option(FOOTFALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(FOOTFALL_WERROR "Treat warnings as errors (CI)" OFF)
 option(FOOTFALL_BUILD_TESTS "Build the tests and benchmarks" ON)
 
-add_compile_options(-Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wpedantic)
+add_compile_options(-Wall -Wextra -Wshadow -Wpedantic)
+# C++ only: GCC rejects it for C sources (trackers/sdat/cliquer_bridge.c) under -Werror.
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor>)
 # GCC 12 reports -Wrestrict falsely inside std::string concatenation (GCC bug 105329).
 add_compile_options(-Wno-restrict)
 if(FOOTFALL_WERROR)
@@ -40,6 +42,12 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/sensors/CMakeLists.txt)
   add_subdirectory(sensors)
 endif()
 add_subdirectory(metrics)
+# trackers/ sees only the stream types; render/ draws the sim World with OSMesa.
+foreach(module trackers render)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
 add_subdirectory(app)
 
 if(FOOTFALL_BUILD_TESTS)

@@ -3,6 +3,7 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 add_library(footfall_cli STATIC ${cli_sources})
-target_link_libraries(footfall_cli PUBLIC base sim metrics CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(footfall_cli PUBLIC base sim sensors sensors_io trackers render metrics
+                      CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(footfall main.cc)
 target_link_libraries(footfall PRIVATE footfall_cli)

@@ -7,7 +7,9 @@
 
 #include "app/output_dir.h"
 #include "app/scenario.h"
+#include "base/input_error.h"
 #include "base/number_text.h"
+#include "sensors/sim/laser_simulator.h"
 #include "sim/crowd.h"
 #include "sim/world.h"
 
@@ -74,6 +76,33 @@ Figures BenchWorld(const Scenario& s, double rate_hz, const std::filesystem::pat
   return f;
 }
 
+// One laser sensor of the scenario alone: the crowd advances untimed, each
+// Simulate call over one evaluation interval is timed.
+void BenchLaser(const Scenario& s, const SensorSpec& spec, int threads,
+                const std::filesystem::path& work_dir) {
+  World world({s.crowd, s.bodies, s.gait}, s.seed, s.duration_s, work_dir);
+  LaserSensor sensor{spec.name, spec.pose.ToIsometry(), spec.lda};
+  if (spec.type == "hdl64e") sensor.config = spec.hdl64e;
+  LaserSimulator lasers(s.scene, {sensor}, s.seed, {.num_threads = threads});
+  const double rate_hz = s.evaluation.rate_hz;
+  const int last = static_cast<int>(std::floor(s.duration_s * rate_hz + 1e-9));
+  double wall_s = 0.0, person_s = 0.0;
+  world.AdvanceTo(0.0);
+  for (int k = 1; k <= last; ++k) {
+    const double t_s = k / rate_hz;
+    world.AdvanceTo(t_s);
+    person_s += static_cast<double>(world.PersonsAt(t_s).size()) / rate_hz;
+    const auto start = Clock::now();
+    lasers.Simulate(world, (k - 1) / rate_hz, t_s);
+    wall_s += SecondsSince(start);
+    world.ForgetBefore(t_s);
+  }
+  const double simulated_s = last / rate_hz;
+  std::printf("%-8s %-7s %8.3f s wall  %8.2f M rays/s  %8.1fx real time  (%.1f persons on average)\n",
+              spec.name.c_str(), spec.type.c_str(), wall_s, lasers.firings() / wall_s * 1e-6,
+              simulated_s / wall_s, person_s / simulated_s);
+}
+
 void Print(const char* what, const Figures& f, double duration_s) {
   std::printf("%-34s %8.3f s wall  %10.0f person-s/s  %8.1fx real time  (max %d persons at once)\n",
               what, f.wall_s, f.person_s / f.wall_s, duration_s / f.wall_s, f.max_at_once);
@@ -108,6 +137,35 @@ void AddBenchCommand(CLI::App& app) {
     Print("crowd (libsumo) alone", crowd, s.duration_s);
     const Figures world = BenchWorld(s, args->rate_hz, work.staging());
     Print("crowd + bodies, gait, meshes", world, s.duration_s);
+  });
+
+  struct SensorArgs {
+    std::string scenario{"scenarios/paris_square/scenario.yaml"};
+    std::vector<std::string> overrides;
+    int threads{0};
+  };
+  auto sargs = std::make_shared<SensorArgs>();
+  CLI::App* sensors = bench->add_subcommand(
+      "sensors",
+      "Laser sensor speed: each LD-A and HDL-64E of the scenario alone over its duration,\n"
+      "the full model (exact per-ray time, noise, labels), the crowd's own advance not\n"
+      "timed. Reports rays per second and the real-time factor.");
+  sensors->add_option("SCENARIO", sargs->scenario, "Scenario (default: paris_square)");
+  sensors->add_option("--set", sargs->overrides, "Override a scenario key: KEY.PATH=VALUE");
+  sensors->add_option("--threads", sargs->threads, "Threads casting rays (default 0: every core)")
+      ->check(CLI::NonNegativeNumber);
+  sensors->callback([sargs] {
+    const Scenario s = LoadScenario(sargs->scenario, sargs->overrides);
+    OutputDir work(std::filesystem::temp_directory_path() / ("footfall-bench-" + s.name));
+    std::printf("footfall bench sensors: %s, %s s simulated at %s Hz intervals\n", s.name.c_str(),
+                ShortestText(s.duration_s).c_str(), ShortestText(s.evaluation.rate_hz).c_str());
+    bool any = false;
+    for (const SensorSpec& spec : s.sensors) {
+      if (spec.type != "lda" && spec.type != "hdl64e") continue;
+      BenchLaser(s, spec, sargs->threads, work.staging());
+      any = true;
+    }
+    if (!any) throw InputError(sargs->scenario + ": the scenario has no lda or hdl64e sensor");
   });
 }
 

@@ -6,9 +6,11 @@
 #include <CLI/CLI.hpp>
 
 #include "app/bench_command.h"
+#include "app/render_command.h"
 #include "app/run_command.h"
 #include "app/scenario_command.h"
 #include "app/score_command.h"
+#include "app/track_command.h"
 #include "base/input_error.h"
 
 int main(int argc, char** argv) {
@@ -22,6 +24,8 @@ int main(int argc, char** argv) {
   footfall::AddScenarioCommand(app);
   footfall::AddScoreCommand(app);
   footfall::AddBenchCommand(app);
+  footfall::AddRenderCommand(app);
+  footfall::AddTrackCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,13 +1,21 @@
 #include "app/run.h"
 
 #include <cmath>
+#include <map>
+#include <memory>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "app/laser_recording.h"
 #include "app/output_dir.h"
+#include "app/run_tracker.h"
+#include "render/camera_recorder.h"
 #include "app/progress.h"
 #include "base/atomic_file.h"
+#include "metrics/detections.h"
+#include "metrics/report.h"
+#include "metrics/score.h"
 #include "sim/ground_truth.h"
 #include "sim/world.h"
 
@@ -21,6 +29,27 @@ void WriteJson(const std::filesystem::path& file, const nlohmann::ordered_json& 
   out.Commit();
 }
 
+// How long the world keeps its past during a run (the cameras' exposure).
+constexpr double kHistoryS = 1.0;
+
+// Scores the run's tracks against its ground truth as `footfall score` does by
+// default (CLEAR MOT at 0.5 m, region of interest from gt.csv's in_roi), into
+// metrics.json; returns the one-line summary.
+std::string ScoreRun(const std::filesystem::path& dir) {
+  const DetectionTable gt = ReadDetections(dir / "gt.csv", TableRole::kGroundTruth);
+  const DetectionTable tracks = ReadDetections(dir / "tracks.csv", TableRole::kTracks);
+  ScoreConfig config;
+  config.roi = RoiSource::kGtColumn;
+  const ScoreReport report = Score(gt, tracks, config);
+  AtomicFile out(dir / "metrics.json");
+  out.stream() << ScoreReportJson(report);
+  out.Commit();
+  std::ostringstream line;
+  line << "MOTA " << report.all.clear.mota << ", MOTP " << report.all.clear.motp
+       << " m, IDF1 " << report.all.identity.idf1;
+  return line.str();
+}
+
 }  // namespace
 
 std::string RunSummary::Describe() const {
@@ -30,7 +59,13 @@ std::string RunSummary::Describe() const {
     << persons << " persons (at most " << max_persons_at_once << " at once), " << vehicles
     << " vehicles\n"
     << "footfall: results in " << out_dir.string() << "/: gt.csv (" << gt_rows << " rows, "
-    << frames << " frames), scenario.yaml, run.json, timing.json\n";
+    << frames << " frames), scenario.yaml, run.json, timing.json";
+  for (const std::string& file : outputs) s << ", " << file;
+  s << "\n";
+  if (!score.empty()) {
+    s << "footfall: " << tracks << " tracks in tracks.csv, scored in metrics.json: " << score
+      << "\n";
+  }
   return s.str();
 }
 
@@ -47,8 +82,20 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   World world({scenario.crowd, scenario.bodies, scenario.gait}, scenario.seed,
               scenario.duration_s, out.staging());
+  LaserRecording lasers(scenario, out.staging());
+  RunTracker tracker(scenario);
+  std::vector<std::unique_ptr<CameraRecorder>> cameras;
+  std::vector<std::string> count_columns = lasers.count_columns();
+  for (const SensorSpec& spec : scenario.sensors) {
+    if (spec.type != "camera") continue;
+    cameras.push_back(std::make_unique<CameraRecorder>(
+        scenario.scene, spec.camera, spec.pose.ToIsometry() * CameraFromSensorFrame(), spec.name,
+        scenario.seed, out.staging()));
+    count_columns.push_back("pixels_" + spec.name);
+  }
+  std::vector<std::map<int, int>> pixels(cameras.size());
   AtomicFile gt_file(out.staging() / "gt.csv");
-  GroundTruthWriter gt(&gt_file.stream(), scenario.roi);
+  GroundTruthWriter gt(&gt_file.stream(), scenario.roi, count_columns);
 
   RunSummary summary;
   const double rate_hz = scenario.evaluation.rate_hz;
@@ -58,15 +105,34 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   for (int k = 0; k <= last_frame; ++k) {
     const double t_s = k / rate_hz;
     world.AdvanceTo(t_s);
+    if (!lasers.empty() && k > 0) tracker.Feed(lasers.Step(world, (k - 1) / rate_hz, t_s));
+    for (std::size_t c = 0; c < cameras.size(); ++c) {
+      CameraRecorder& camera = *cameras[c];
+      while (camera.FrameTime(camera.frames()) <= t_s) {
+        camera.Frame(world, camera.FrameTime(camera.frames()));
+        pixels[c].clear();
+        for (const PersonInImage& p : camera.latest().persons) pixels[c][p.id] = p.pixels;
+      }
+    }
     const std::vector<AgentState> agents = world.StateAt(t_s);
-    gt.WriteFrame(k, t_s, agents);
+    GroundTruthWriter::Counts counts;
+    for (const std::map<int, int>& c : lasers.counts()) counts.push_back(&c);
+    for (const std::map<int, int>& c : pixels) counts.push_back(&c);
+    gt.WriteFrame(k, t_s, agents, counts);
     int persons = 0;
     for (const AgentState& a : agents) persons += a.cls == AgentClass::kPerson;
     summary.max_persons_at_once = std::max(summary.max_persons_at_once, persons);
-    world.ForgetBefore(t_s);
+    // A camera's motion blur looks back over its exposure (well under a second).
+    world.ForgetBefore(t_s - kHistoryS);
     progress.Update(t_s);
   }
   gt_file.Commit();
+  lasers.Commit();
+  for (auto& camera : cameras) camera->Finish();
+  if (!tracker.empty()) {
+    summary.tracks = tracker.Finish(scenario, out.staging());
+    summary.score = ScoreRun(out.staging());
+  }
 
   summary.out_dir = out.target();
   summary.frames = static_cast<std::size_t>(last_frame) + 1;
@@ -74,6 +140,14 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   summary.persons = world.persons_seen();
   summary.vehicles = world.vehicles_seen();
   summary.simulated_s = scenario.duration_s;
+  summary.laser_frames = lasers.frames();
+  summary.laser_firings = lasers.firings();
+  for (const SensorSpec& spec : scenario.sensors) {
+    if (!spec.record) continue;
+    if (spec.type == "lda") summary.outputs.push_back("lda_" + spec.name + ".csv");
+    if (spec.type == "hdl64e") summary.outputs.push_back("hdl_" + spec.name + ".pcap");
+    if (spec.type == "camera") summary.outputs.push_back("camera_" + spec.name + ".mp4");
+  }
 
   nlohmann::ordered_json run;
   run["footfall_version"] = "0.1.0";
@@ -86,6 +160,10 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   run["persons"] = summary.persons;
   run["vehicles"] = summary.vehicles;
   run["max_persons_at_once"] = summary.max_persons_at_once;
+  run["laser_frames"] = summary.laser_frames;
+  run["laser_firings"] = summary.laser_firings;
+  run["tracker"] = scenario.tracker.type;
+  if (!tracker.empty()) run["tracks"] = summary.tracks;
   WriteJson(out.staging() / "run.json", run);
 
   summary.wall_s = progress.elapsed_s();

@@ -2,7 +2,9 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "app/scenario.h"
 
@@ -22,6 +24,11 @@ struct RunSummary {
   int max_persons_at_once{0};
   double simulated_s{0.0};
   double wall_s{0.0};
+  std::int64_t laser_frames{0};   ///< LD-A scans and HDL-64E sweeps written.
+  std::int64_t laser_firings{0};  ///< Rays cast, all laser sensors.
+  std::vector<std::string> outputs;  ///< The sensors' main files, as named in the folder.
+  int tracks{0};      ///< Tracks the scenario's tracker made (none: 0).
+  std::string score;  ///< Their MOTA, MOTP, IDF1 in one line; empty without a tracker.
 
   /// The closing lines `footfall run` prints: what was written and where.
   std::string Describe() const;

@@ -1,6 +1,8 @@
 #include "app/scenario.h"
 
+#include <algorithm>
 #include <set>
+#include <sstream>
 
 #include "base/polygon.h"
 
@@ -10,7 +12,64 @@ void SensorSpec::Serialize(Archive& a) {
   a.Visit("name", &name);
   a.VisitChoice("type", &type, {"lda", "hdl64e", "camera"});
   a.Visit("pose", &pose);
+  a.Visit("record", &record);
+  if (type == "lda") lda.Serialize(a);
+  if (type == "hdl64e") hdl64e.Serialize(a);
+  if (type == "camera") camera.Serialize(a);
   a.Require(!name.empty(), "a sensor needs a name");
+}
+
+void TrackerSpec::Serialize(Archive& a) {
+  a.VisitChoice("type", &type, {"none", "sdat", "cui_laser"});
+  a.Visit("sensors", &sensors);
+  if (type == "sdat") sdat.Serialize(a);
+  if (type == "cui_laser") cui_laser.Serialize(a);
+}
+
+// The sensors `tracker` reads, by index in `sensors`; FailAt when a name is
+// unknown, of the wrong type, or SDAT does not get exactly one HDL-64E.
+std::vector<int> TrackerInputs(const TrackerSpec& tracker, const std::vector<SensorSpec>& sensors,
+                               Archive* a) {
+  if (tracker.type == "none") return {};
+  const std::string wanted = tracker.type == "sdat" ? "hdl64e" : "lda";
+  std::vector<int> inputs;
+  std::istringstream names(tracker.sensors);
+  std::string name;
+  bool named = false;
+  while (names >> name) {
+    named = true;
+    const auto it = std::find_if(sensors.begin(), sensors.end(),
+                                 [&](const SensorSpec& s) { return s.name == name; });
+    if (it == sensors.end()) {
+      if (a) a->FailAt("tracker", "tracker.sensors names '" + name + "', which is not a sensor");
+      continue;
+    }
+    if (it->type != wanted) {
+      if (a) {
+        a->FailAt("tracker", "tracker.sensors: '" + name + "' is a " + it->type + "; a " +
+                                 tracker.type + " tracker reads " + wanted + " sensors");
+      }
+      continue;
+    }
+    inputs.push_back(static_cast<int>(it - sensors.begin()));
+  }
+  if (!named) {
+    for (std::size_t i = 0; i < sensors.size(); ++i) {
+      if (sensors[i].type == wanted) inputs.push_back(static_cast<int>(i));
+    }
+  }
+  if (a && inputs.empty()) {
+    a->FailAt("tracker", "a " + tracker.type + " tracker needs a sensor of type " + wanted);
+  }
+  if (a && tracker.type == "sdat" && inputs.size() != 1) {
+    a->FailAt("tracker", "an sdat tracker reads exactly one hdl64e sensor (name it in "
+                         "tracker.sensors)");
+  }
+  return inputs;
+}
+
+std::vector<int> TrackerInputs(const Scenario& scenario) {
+  return TrackerInputs(scenario.tracker, scenario.sensors, nullptr);
 }
 
 void Scenario::Serialize(Archive& a) {
@@ -25,6 +84,7 @@ void Scenario::Serialize(Archive& a) {
   a.Visit("roi", &roi);
   a.Visit("evaluation", &evaluation);
   a.Visit("sensors", &sensors);
+  a.Visit("tracker", &tracker);
   if (!a.reading()) return;
   if (!roi.empty()) {
     if (roi.size() < 3) a.FailAt("roi", "a region of interest needs at least 3 points");
@@ -34,6 +94,7 @@ void Scenario::Serialize(Archive& a) {
   for (const SensorSpec& s : sensors) {
     if (!names.insert(s.name).second) a.FailAt("sensors", "two sensors are named '" + s.name + "'");
   }
+  TrackerInputs(tracker, sensors, &a);
 }
 
 Scenario LoadScenario(const std::filesystem::path& file,

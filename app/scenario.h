@@ -9,10 +9,15 @@
 
 #include "base/archive.h"
 #include "base/pose_config.h"
+#include "render/camera_config.h"
+#include "sensors/sim/hdl64e.h"
+#include "sensors/sim/lda.h"
 #include "sim/body_shape.h"
 #include "sim/crowd_config.h"
 #include "sim/gait.h"
 #include "sim/scene.h"
+#include "trackers/cui/cui_laser_config.h"
+#include "trackers/sdat/sdat_config.h"
 
 namespace footfall {
 
@@ -22,12 +27,34 @@ struct EvaluationConfig {
   void Serialize(Archive& a) { a.Visit("rate_hz", &rate_hz, AboveUpTo(0, 1000)); }
 };
 
-/// One entry of `sensors:`: a named sensor of a type at a pose (X_WS). The sensor
-/// models themselves (LD-A, HDL-64E, camera) each add their own keys here.
+/// One entry of `sensors:`: a named sensor of a type at a pose (X_WS), with the
+/// keys of its type's model beside them (docs/sensors.md, docs/camera.md): an
+/// `lda` entry takes LdaConfig's keys, an `hdl64e` entry Hdl64eConfig's, a
+/// `camera` entry CameraConfig's; keys of another type are rejected as unknown.
 struct SensorSpec {
   std::string name;
   std::string type{"lda"};
   PoseConfig pose;
+  /// Writes the sensor's stream into the run folder (docs/formats.md); false
+  /// still simulates it for gt.csv's visibility and the trackers. An LD-A's scan
+  /// log takes about 320 MB per minute, an HDL-64E's pcap and labels 580 MB.
+  bool record{true};
+  LdaConfig lda;        ///< Read and written when type is lda.
+  Hdl64eConfig hdl64e;  ///< Read and written when type is hdl64e.
+  CameraConfig camera;  ///< Read and written when type is camera.
+  void Serialize(Archive& a);
+};
+
+/// The `tracker:` key: which tracker runs on the simulated streams during
+/// `footfall run`, on which sensors, with its own keys beside (docs/sdat.md,
+/// docs/cui.md). `none` runs no tracker.
+struct TrackerSpec {
+  std::string type{"none"};  ///< none, sdat (HDL-64E) or cui_laser (LD-A)
+  /// Names of the sensors it reads, separated by spaces; empty: every sensor of
+  /// its input type (SDAT: exactly one HDL-64E).
+  std::string sensors;
+  SdatConfig sdat;           ///< Read and written when type is sdat.
+  CuiLaserConfig cui_laser;  ///< Read and written when type is cui_laser.
   void Serialize(Archive& a);
 };
 
@@ -46,9 +73,14 @@ struct Scenario {
   std::vector<Eigen::Vector2d> roi;
   EvaluationConfig evaluation;
   std::vector<SensorSpec> sensors;
+  TrackerSpec tracker;
 
   void Serialize(Archive& a);
 };
+
+/// The indices in `scenario.sensors` of the sensors its tracker reads (empty
+/// without a tracker). @pre the scenario was validated (LoadScenario).
+std::vector<int> TrackerInputs(const Scenario& scenario);
 
 /// Reads and validates a scenario file, applying `--set` overrides first.
 /// @throws InputError naming file:line:column, the value and what was expected.

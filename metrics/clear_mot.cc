@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 
-#include "metrics/assignment.h"
+#include "base/assignment.h"
 
 namespace footfall {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "base/polygon.h"
-#include "metrics/assignment.h"
+#include "base/assignment.h"
 
 namespace footfall {
 namespace {

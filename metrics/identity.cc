@@ -4,7 +4,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "metrics/assignment.h"
+#include "base/assignment.h"
 
 namespace footfall {
 

@@ -21,6 +21,18 @@ file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cc)
 add_library(sensors_io STATIC ${io_sources})
 target_link_libraries(sensors_io PUBLIC stream base
                       PRIVATE PkgConfig::PCAP tinyxml2::tinyxml2 yaml-cpp)
+# Camera calibrations are OpenCV FileStorage YAML (camera_calibration_io.cc).
+find_package(OpenCV REQUIRED COMPONENTS core)
+target_link_libraries(sensors_io PRIVATE opencv_core)
+# ROS 1 bags (ros_laser_bag.cc) with Debian's rosbag_storage, no ROS install; its
+# pkg-config file is broken (no pluginlib.pc), hence the folders and libraries by
+# name. ROS's message headers need C++17 (std::allocator<void>::rebind).
+target_include_directories(sensors_io SYSTEM PRIVATE /usr/include/pluginlib /usr/include/class_loader
+                           /usr/include/rcpputils /usr/include/rcutils
+                           /usr/include/ament_index_cpp)
+target_link_libraries(sensors_io PRIVATE rosbag_storage roscpp_serialization rostime cpp_common
+                      console_bridge boost_filesystem)
+set_source_files_properties(io/ros_bag_messages.cc PROPERTIES COMPILE_OPTIONS -std=c++17)
 
 # The default HDL-64E calibration table is built into the program, so that a run
 # needs no data file at run time (sensors/data/SOURCES.md).

@@ -96,6 +96,12 @@ struct BodyJoints {
 /// Immutable after construction; Pose may run concurrently.
 class BodyMesh {
  public:
+  /// Every vertex of a posed mesh lies within this horizontal distance of the
+  /// pose's body centre p_W (half a stride plus a foot, or a swinging hand;
+  /// BodyMeshTest checks it for bodies up to 2.1 m tall at up to 2.2 m/s): what
+  /// a ray caster may assume a person occupies.
+  static constexpr double kMaxReachM = 1.0;
+
   explicit BodyMesh(const BodyShape& shape);
 
   int num_vertices() const { return static_cast<int>(num_vertices_); }

@@ -4,16 +4,20 @@
 #include <cstdio>
 #include <numbers>
 
+#include "base/check.h"
 #include "base/polygon.h"
 
 namespace footfall {
 
 const char* ClassName(AgentClass c) { return c == AgentClass::kPerson ? "person" : "vehicle"; }
 
-GroundTruthWriter::GroundTruthWriter(std::ostream* out, std::vector<Eigen::Vector2d> roi)
-    : out_(out), roi_(std::move(roi)) {
+GroundTruthWriter::GroundTruthWriter(std::ostream* out, std::vector<Eigen::Vector2d> roi,
+                                     std::vector<std::string> count_columns)
+    : out_(out), roi_(std::move(roi)), num_counts_(count_columns.size()) {
   *out_ << "frame,t_s,id,class,x_m,y_m,vx_mps,vy_mps,heading_deg,"
-           "left_foot_x_m,left_foot_y_m,right_foot_x_m,right_foot_y_m,in_roi\n";
+           "left_foot_x_m,left_foot_y_m,right_foot_x_m,right_foot_y_m,in_roi";
+  for (const std::string& name : count_columns) *out_ << ',' << name;
+  *out_ << '\n';
 }
 
 namespace {
@@ -29,7 +33,9 @@ double HeadingDeg(double heading_rad) {
 double Clean(double v) { return std::abs(v) < 5e-5 ? 0.0 : v; }
 }  // namespace
 
-void GroundTruthWriter::WriteFrame(int frame, double t_s, const std::vector<AgentState>& agents) {
+void GroundTruthWriter::WriteFrame(int frame, double t_s, const std::vector<AgentState>& agents,
+                                   const Counts& counts) {
+  FOOTFALL_CHECK(counts.size() == num_counts_);
   char line[384];
   for (const AgentState& a : agents) {
     const bool in_roi = roi_.empty() || InsidePolygon(roi_, a.p_W);
@@ -43,8 +49,13 @@ void GroundTruthWriter::WriteFrame(int frame, double t_s, const std::vector<Agen
     } else {
       n += std::snprintf(line + n, sizeof line - n, ",,,,");
     }
-    std::snprintf(line + n, sizeof line - n, "%d\n", in_roi ? 1 : 0);
+    std::snprintf(line + n, sizeof line - n, "%d", in_roi ? 1 : 0);
     *out_ << line;
+    for (const std::map<int, int>* c : counts) {
+      const auto it = c->find(a.id);
+      *out_ << ',' << (it == c->end() ? 0 : it->second);
+    }
+    *out_ << '\n';
     ++rows_;
   }
 }

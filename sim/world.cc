@@ -131,33 +131,42 @@ std::vector<AgentState> World::StateAt(double t_s) const {
   FOOTFALL_CHECK(t_s <= advanced_to_s_);
   std::vector<AgentState> states;
   for (const auto& [id, agent] : agents_) {
-    const Agent& a = *agent;
-    if (!a.PresentAt(t_s)) continue;
-    AgentState s;
-    s.id = id;
-    s.cls = a.cls;
-    if (a.gait) {
-      FOOTFALL_CHECK(t_s <= a.gait->valid_until_s());
-      const GaitPose pose = a.gait->PoseAt(t_s);
-      s.p_W = pose.p_W;
-      s.v_W = pose.v_W;
-      s.heading_rad = pose.heading_rad;
-      const FootState& left = pose.feet[static_cast<int>(Side::kLeft)];
-      const FootState& right = pose.feet[static_cast<int>(Side::kRight)];
-      s.left_foot_W = left.p_W;
-      s.right_foot_W = right.p_W;
-      s.left_stance = left.stance;
-      s.right_stance = right.stance;
-    } else {
-      FOOTFALL_CHECK(t_s <= a.path.valid_until_s());
-      s.p_W = a.path.PositionAt(t_s);
-      s.v_W = a.path.VelocityAt(t_s);
-      s.heading_rad = WrapPi(a.HeadingAt(t_s));
-      s.box_size_m = a.box_size_m;
-    }
-    states.push_back(s);
+    if (agent->PresentAt(t_s)) states.push_back(StateOf(id, *agent, t_s));
   }
   return states;
+}
+
+std::optional<AgentState> World::AgentAt(int id, double t_s) const {
+  FOOTFALL_CHECK(t_s <= advanced_to_s_);
+  auto it = agents_.find(id);
+  if (it == agents_.end() || !it->second->PresentAt(t_s)) return std::nullopt;
+  return StateOf(id, *it->second, t_s);
+}
+
+AgentState World::StateOf(int id, const Agent& a, double t_s) {
+  AgentState s;
+  s.id = id;
+  s.cls = a.cls;
+  if (a.gait) {
+    FOOTFALL_CHECK(t_s <= a.gait->valid_until_s());
+    const GaitPose pose = a.gait->PoseAt(t_s);
+    s.p_W = pose.p_W;
+    s.v_W = pose.v_W;
+    s.heading_rad = pose.heading_rad;
+    const FootState& left = pose.feet[static_cast<int>(Side::kLeft)];
+    const FootState& right = pose.feet[static_cast<int>(Side::kRight)];
+    s.left_foot_W = left.p_W;
+    s.right_foot_W = right.p_W;
+    s.left_stance = left.stance;
+    s.right_stance = right.stance;
+  } else {
+    FOOTFALL_CHECK(t_s <= a.path.valid_until_s());
+    s.p_W = a.path.PositionAt(t_s);
+    s.v_W = a.path.VelocityAt(t_s);
+    s.heading_rad = WrapPi(a.HeadingAt(t_s));
+    s.box_size_m = a.box_size_m;
+  }
+  return s;
 }
 
 void World::ForgetBefore(double t_s) {

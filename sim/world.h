@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "sim/agent_state.h"
@@ -54,6 +55,9 @@ class World {
   /// Persons and vehicles present at `t_s`, sorted by id.
   /// @pre forgotten_before_s() <= t_s <= the last AdvanceTo.
   std::vector<AgentState> StateAt(double t_s) const;
+  /// The state of object `id` at `t_s`, or nothing when it is not present then
+  /// (not yet departed, arrived, or unknown). @pre as StateAt.
+  std::optional<AgentState> AgentAt(int id, double t_s) const;
   /// Drops history before `t_s` (memory stays bounded in long runs).
   void ForgetBefore(double t_s);
 
@@ -77,6 +81,7 @@ class World {
   struct Agent;
   void Ingest();
   const Agent& person(int id) const;
+  static AgentState StateOf(int id, const Agent& a, double t_s);
 
   Config config_;
   std::uint64_t seed_;

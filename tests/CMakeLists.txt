@@ -25,6 +25,12 @@ add_test(NAME metrics_reference_check
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/metrics/reference_check.py $<TARGET_FILE:footfall> 1 100
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 footfall_module_tests(app footfall_cli)
+# trackers and render list their own test executables (several targets each).
+foreach(module trackers render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
 # The sensors module lists its own test executables (they need different targets).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sensors/CMakeLists.txt)
   add_subdirectory(sensors)

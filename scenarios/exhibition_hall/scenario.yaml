@@ -12,9 +12,15 @@
 # rest of the hall (north and east) and from the aisles behind the booths. Nothing
 # stands on the floor: SUMO's walking areas do not avoid obstacles.
 #
-# Sensors (later issues): Cui et al. set two IBEO LD-A scanners on the floor (16 cm)
-# around their booth, which is the corner [0, 4.5] x [0, 4.5] here, e.g. at
-# (4.7, 1.0) and (1.0, 4.7), and a camera looking down at 30-45 degrees.
+# Sensors: a camera on the booth's outer corner post, 3.5 m up, looking at the floor's
+# centre, slanted 20 degrees down (the paper: 30-45; flatter here to reach the far
+# side of a 20 m floor), 640x480 at 15 fps (docs/camera.md).
+# Cui et al. set two IBEO LD-A scanners on the floor (16 cm) around their
+# booth, which is the corner [0, 4.5] x [0, 4.5] here: at (4.7, 1.0) and (1.0, 4.7),
+# each turned so that its 270-degree field of view spans the floor and its blind
+# quarter faces the booth; unsynchronised (different phases). Their scan logs
+# (320 MB per scanner and minute) are not recorded here: `--set
+# sensors.1.record=true` writes the first.
 name: exhibition_hall
 description: >-
   Corner of an exhibition hall (Cui et al. 2005): visitors crossing a 20 m x 20 m
@@ -83,3 +89,11 @@ scene:
   pillars:
     - {name: hall_column, center_m: [26.5, 26.5], radius_m: 0.4, height_m: 6}
 roi: [[0, 0], [20, 0], [20, 20], [0, 20]]
+sensors:
+  - {name: booth, type: camera, pose: {position_m: [4.6, 4.6, 3.5], yaw_deg: 45, pitch_deg: 20}}
+  - {name: south, type: lda, pose: {position_m: [4.7, 1.0, 0.16], yaw_deg: 60},
+     record: false}
+  - {name: west, type: lda, pose: {position_m: [1.0, 4.7, 0.16], yaw_deg: 30},
+     record: false, phase_s: 0.0125}
+# The laser-only tracker of Cui et al. on both scanners, scored into metrics.json.
+tracker: {type: cui_laser}

@@ -11,8 +11,8 @@
 # the square [-25, 25] x [8, 38], which streets enter from the north, west and east.
 # Nothing stands inside a walking area: SUMO's walking areas do not avoid obstacles.
 #
-# Sensors (later issues): the mapping vehicle parked at (0, -4.3) (the box
-# stereopolis below), its HDL-64E on the roof at about (0, -4.3, 2.9).
+# Sensor: the mapping vehicle parked at (0, -4.3) (the box stereopolis below), its
+# HDL-64E on the roof at (0, -4.3, 2.9), facing east along the street.
 name: paris_square
 description: >-
   Public square with fences and trees beside a street with car traffic (Xiao et al.
@@ -80,3 +80,6 @@ scene:
     - {name: street_lamp_w, center_m: [-20, 6.6], radius_m: 0.1, height_m: 6}
     - {name: street_lamp_e, center_m: [20, 6.6], radius_m: 0.1, height_m: 6}
 roi: [[-25, -5.5], [25, -5.5], [25, 28], [-25, 28]]
+sensors:
+  - {name: roof, type: hdl64e, pose: {position_m: [0, -4.3, 2.9]}}
+tracker: {type: sdat}

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
+
+#include <Eigen/Geometry>
 
 #include "base/check.h"
 #include "base/input_error.h"
@@ -60,6 +63,11 @@ Hdl64eModel::Hdl64eModel(const Hdl64eConfig& config, VelodyneCalibration calibra
       calibration_(std::move(calibration)),
       exponent_(std::log(0.8 / 0.1) / std::log(config.range_at_80pct_m / config.range_at_10pct_m)) {
   FOOTFALL_CHECK(calibration_.num_lasers() == 2 * kLasersPerBlock);
+  origin0_S_.resize(calibration_.num_lasers());
+  direction0_S_.resize(calibration_.num_lasers());
+  for (int laser = 0; laser < num_lasers(); ++laser) {
+    calibration_.BeamAt(laser, 0.0, &origin0_S_[laser], &direction0_S_[laser]);
+  }
 }
 
 double Hdl64eModel::ColumnTime(std::int64_t column) const {
@@ -92,6 +100,9 @@ void Hdl64eModel::FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing
     const double t_column_s = ColumnTime(c);
     if (t_column_s >= t_end_s) break;
     const double rotation_deg = ColumnRotationDeg(c);
+    // The encoder turns clockwise seen from above.
+    const double rotation_rad = rotation_deg * std::numbers::pi / 180.0;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(-rotation_rad, Eigen::Vector3d::UnitZ()).matrix();
     for (int laser = 0; laser < num_lasers(); ++laser) {
       const double t_s = t_column_s + (laser % kLasersPerBlock) * laser_step_s;
       if (t_s < t_begin_s || t_s >= t_end_s) continue;
@@ -100,7 +111,8 @@ void Hdl64eModel::FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing
       f.t_s = t_s;
       f.beam = laser;
       f.azimuth_deg = rotation_deg;
-      calibration_.BeamAt(laser, rotation_deg, &f.origin_S, &f.direction_S);
+      f.origin_S = R * origin0_S_[laser];
+      f.direction_S = R * direction0_S_[laser];
       out->push_back(f);
     }
   }

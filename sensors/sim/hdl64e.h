@@ -112,6 +112,10 @@ class Hdl64eModel {
   Hdl64eConfig config_;
   VelodyneCalibration calibration_;
   double exponent_;  // k of the detection law
+  // Each laser's beam at encoder rotation 0: the head turns it rigidly about z
+  // (VelodyneCalibration::BeamAt), so a column needs one sine and cosine.
+  std::vector<Eigen::Vector3d> origin0_S_;
+  std::vector<Eigen::Vector3d> direction0_S_;
 };
 
 /// The calibration an Hdl64eConfig names (the built-in table for `default`).

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -15,11 +16,14 @@
 #include <assimp/cimport.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <Eigen/Geometry>
 #include <embree3/rtcore.h>
 #include <tbb/parallel_for.h>
 
 #include "base/check.h"
 #include "base/input_error.h"
+#include "sensors/sim/moving_mesh.h"
+#include "sensors/sim/ray_coverage.h"
 
 namespace footfall {
 
@@ -122,20 +126,14 @@ struct StaticInfo {
   Eigen::Vector3d crown_inv_axes2{0.0, 0.0, 0.0};  // 1 / semi-axis^2
 };
 
-// One person or vehicle of the current window: its Embree geometry and the
-// vertex sets at every time step (shared with Embree, so never reallocated
-// while the geometry lives).
-struct Dynamic {
-  RTCGeometry geometry{nullptr};
-  unsigned geom_id{RTC_INVALID_GEOMETRY_ID};
+// One person or vehicle as the rays of one visit see it: its mesh in motion
+// over the visit's time interval.
+struct Visit {
+  int id{0};
+  AgentClass cls{AgentClass::kPerson};
   HitLabel label;
   double reflectivity{0.0};
-  int num_steps{0};
-  int num_vertices{0};
-  std::vector<float> vertices;  // num_steps * num_vertices * 3, plus padding
-  std::vector<Triangle> triangles;
-  std::vector<std::uint8_t> present;  // per time step
-  bool in_window{false};
+  MovingMesh mesh;
 };
 
 // Reflectivity of people (chosen: clothing at 905 nm is typically 0.2-0.6,
@@ -145,22 +143,32 @@ struct Dynamic {
 constexpr double kPersonReflectivity = 0.4;
 constexpr double kVehicleReflectivity = 0.6;
 
-void VehicleBox(const AgentState& s, std::span<float> out) {
+// Widening of each visit beyond its first and last ray.
+constexpr double kVisitMarginS = 1e-6;
+// Spacing of the states that bound where each object is during a window.
+constexpr double kExtentSampleS = 0.025;
+
+void VehicleBox(const AgentState& s, std::span<Eigen::Vector3f> out) {
   const Eigen::Vector2d u(std::cos(s.heading_rad), std::sin(s.heading_rad));
   TriangleSoup box;
   box.Box(s.p_W, u, 0.5 * s.box_size_m.x(), 0.5 * s.box_size_m.y(), 0.0, s.box_size_m.z());
-  for (std::size_t i = 0; i < box.vertices.size(); ++i) {
-    for (int j = 0; j < 3; ++j) out[3 * i + j] = box.vertices[i][j];
-  }
+  std::copy(box.vertices.begin(), box.vertices.end(), out.begin());
 }
 
-const std::vector<Triangle>& BoxTriangles() {
-  static const std::vector<Triangle> triangles = [] {
+// Embree's intersect context with the ray's exact time, for the visits (the
+// context may be extended so, Embree's rtcInitIntersectContext documentation).
+struct CastContext {
+  RTCIntersectContext embree;
+  double t_s;
+};
+
+const MovingMesh::Topology& BoxTopology() {
+  static const MovingMesh::Topology topology = [] {
     TriangleSoup box;
     box.Box({0, 0}, {1, 0}, 1, 1, 0, 1);
-    return box.triangles;
+    return MovingMesh::Topology(box.triangles, 8);
   }();
-  return triangles;
+  return topology;
 }
 
 }  // namespace
@@ -173,16 +181,24 @@ struct LaserScene::Impl {
   RTCGeometry dynamic_instance{nullptr};
   std::vector<StaticInfo> static_info;  // by static geometry id
   int static_triangles{0};
-  std::map<int, Dynamic> dynamic;              // by agent id
-  std::vector<const Dynamic*> dynamic_by_geom;  // by dynamic geometry id
+  RTCGeometry visit_geometry{nullptr};  // one user primitive per chunk of a visit
+  std::vector<Visit> visits;
+  struct Chunk {
+    std::uint32_t visit;
+    std::uint32_t chunk;
+  };
+  std::vector<Chunk> chunks;  // by primitive id
+  // Each person's mesh topology, kept while the person is in the scene.
+  std::map<int, std::unique_ptr<MovingMesh::Topology>> topologies;
+  int num_objects{0};         // people and vehicles in the window
+  int num_poses{0};           // poses of the window, all visits
   double t_begin_s{0.0};
   double t_end_s{0.0};
-  int num_steps{0};
   static constexpr unsigned kStaticInstance = 0;
   static constexpr unsigned kDynamicInstance = 1;
 
   ~Impl() {
-    for (auto& [id, d] : dynamic) rtcReleaseGeometry(d.geometry);
+    if (visit_geometry) rtcReleaseGeometry(visit_geometry);
     if (dynamic_instance) rtcReleaseGeometry(dynamic_instance);
     if (top) rtcReleaseScene(top);
     if (dynamic_scene) rtcReleaseScene(dynamic_scene);
@@ -221,46 +237,55 @@ struct LaserScene::Impl {
     return g;
   }
 
-  // (Re)creates the geometry of `d` for `steps` time steps.
-  void MakeGeometry(Dynamic* d, int steps) {
-    if (d->geometry) {
-      rtcDetachGeometry(dynamic_scene, d->geom_id);
-      rtcReleaseGeometry(d->geometry);
-    }
-    d->num_steps = steps;
-    // Embree reads vertices with 16-byte loads: pad the last one.
-    d->vertices.assign(static_cast<std::size_t>(steps) * d->num_vertices * 3 + 1, 0.0f);
-    d->present.assign(steps, 0);
-    d->geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    rtcSetGeometryTimeStepCount(d->geometry, steps);
-    for (int k = 0; k < steps; ++k) {
-      rtcSetSharedGeometryBuffer(d->geometry, RTC_BUFFER_TYPE_VERTEX, k, RTC_FORMAT_FLOAT3,
-                                 d->vertices.data(),
-                                 static_cast<std::size_t>(k) * d->num_vertices * 3 * sizeof(float),
-                                 3 * sizeof(float), d->num_vertices);
-    }
-    rtcSetSharedGeometryBuffer(d->geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                               d->triangles.data(), 0, sizeof(Triangle), d->triangles.size());
-    d->geom_id = rtcAttachGeometry(dynamic_scene, d->geometry);
-  }
-
-  std::span<float> StepVertices(Dynamic& d, int k) {
-    return {d.vertices.data() + static_cast<std::size_t>(k) * d.num_vertices * 3,
-            static_cast<std::size_t>(d.num_vertices) * 3};
-  }
-
-  // Fills the steps where the object is absent with its nearest present pose.
-  void HoldAbsentSteps(Dynamic& d) {
-    for (int k = 0; k < d.num_steps; ++k) {
-      if (d.present[k]) continue;
-      int nearest = -1;
-      for (int j = 0; j < d.num_steps; ++j) {
-        if (d.present[j] && (nearest < 0 || std::abs(j - k) < std::abs(nearest - k))) nearest = j;
+  // Poses visit `v` at each of its steps (called concurrently for different
+  // visits).
+  static void Pose(const World& world, Visit& v) {
+    for (int k = 0; k < v.mesh.num_steps(); ++k) {
+      const double t_s = v.mesh.StepTime(k);
+      const std::optional<AgentState> state = world.AgentAt(v.id, t_s);
+      v.mesh.SetPresent(k, state.has_value());
+      if (!state) continue;
+      const std::span<Eigen::Vector3f> out = v.mesh.Step(k);
+      if (v.cls == AgentClass::kVehicle) {
+        VehicleBox(*state, out);
+      } else {
+        world.mesh(v.id).Pose(world.PersonPoseAt(v.id, t_s), out);
       }
-      FOOTFALL_CHECK(nearest >= 0);
-      std::span<float> from = StepVertices(d, nearest), to = StepVertices(d, k);
-      std::copy(from.begin(), from.end(), to.begin());
     }
+    if (v.mesh.AnyPresent()) v.mesh.Finish();
+  }
+
+  // Embree's side of the visits: a user geometry whose primitive i is visit i.
+  static void VisitBounds(const RTCBoundsFunctionArguments* args) {
+    const Impl& s = *static_cast<const Impl*>(args->geometryUserPtr);
+    const Chunk& c = s.chunks[args->primID];
+    const Eigen::AlignedBox3f& b = s.visits[c.visit].mesh.ChunkBounds(c.chunk);
+    *args->bounds_o = {b.min().x(), b.min().y(), b.min().z(), 0.0f,
+                       b.max().x(), b.max().y(), b.max().z(), 0.0f};
+  }
+  static void VisitIntersect(const RTCIntersectFunctionNArguments* args) {
+    FOOTFALL_CHECK(args->N == 1);  // only rtcIntersect1 is used
+    if (!args->valid[0]) return;
+    const Impl& s = *static_cast<const Impl*>(args->geometryUserPtr);
+    auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+    const Eigen::Vector3f origin(rh->ray.org_x, rh->ray.org_y, rh->ray.org_z);
+    const Eigen::Vector3f direction(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z);
+    const double t_s = reinterpret_cast<const CastContext*>(args->context)->t_s;
+    const Chunk& c = s.chunks[args->primID];
+    MovingMesh::Hit hit;
+    if (!s.visits[c.visit].mesh.IntersectChunk(c.chunk, origin, direction, t_s, rh->ray.tnear,
+                                                rh->ray.tfar, &hit)) {
+      return;
+    }
+    rh->ray.tfar = hit.distance_m;
+    rh->hit.Ng_x = hit.normal.x();
+    rh->hit.Ng_y = hit.normal.y();
+    rh->hit.Ng_z = hit.normal.z();
+    rh->hit.u = 0.0f;
+    rh->hit.v = 0.0f;
+    rh->hit.primID = args->primID;
+    rh->hit.geomID = args->geomID;
+    rh->hit.instID[0] = args->context->instID[0];
   }
 };
 
@@ -380,6 +405,16 @@ LaserScene::LaserScene(const SceneConfig& scene) : impl_(std::make_unique<Impl>(
   rtcCommitScene(s.static_scene);
 
   s.dynamic_scene = rtcNewScene(s.device);
+  // Rebuilt every window over a few hundred boxes: the fast builder is enough.
+  rtcSetSceneFlags(s.dynamic_scene, RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(s.dynamic_scene, RTC_BUILD_QUALITY_LOW);
+  s.visit_geometry = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(s.visit_geometry, 0);
+  rtcSetGeometryUserData(s.visit_geometry, &s);
+  rtcSetGeometryBoundsFunction(s.visit_geometry, Impl::VisitBounds, nullptr);
+  rtcSetGeometryIntersectFunction(s.visit_geometry, Impl::VisitIntersect);
+  rtcCommitGeometry(s.visit_geometry);
+  rtcAttachGeometry(s.dynamic_scene, s.visit_geometry);
   rtcCommitScene(s.dynamic_scene);
   s.top = rtcNewScene(s.device);
   RTCGeometry static_instance = s.NewInstance(s.static_scene);
@@ -393,105 +428,87 @@ LaserScene::LaserScene(const SceneConfig& scene) : impl_(std::make_unique<Impl>(
 LaserScene::~LaserScene() = default;
 
 void LaserScene::Update(const World& world, double t_begin_s, double t_end_s,
-                        double max_step_s) {
+                        double max_step_s, const std::vector<RayCoverage>& coverage) {
   FOOTFALL_CHECK(t_begin_s < t_end_s && max_step_s > 0.0);
   Impl& s = *impl_;
-  const int steps = std::max(2, static_cast<int>(std::ceil((t_end_s - t_begin_s) / max_step_s -
-                                                           1e-9)) + 1);
   s.t_begin_s = t_begin_s;
   s.t_end_s = t_end_s;
-  s.num_steps = steps;
-  auto step_time = [&](int k) {
-    return k == steps - 1 ? t_end_s : t_begin_s + (t_end_s - t_begin_s) * k / (steps - 1);
-  };
+  const double window_s = t_end_s - t_begin_s;
 
-  for (auto& [id, d] : s.dynamic) d.in_window = false;
-  // Who is there at each step; vehicles are posed right here (a box is cheap).
-  std::vector<std::vector<int>> persons_at(steps);
-  for (int k = 0; k < steps; ++k) {
-    const double t_s = step_time(k);
-    persons_at[k] = world.PersonsAt(t_s);
+  // Who is in the window and where: the disc that holds each object's
+  // horizontal extent over the window, from states kExtentSampleS apart (the
+  // object moves at most its speed times that between two of them; nobody
+  // comes and goes within one window, so the samples see everyone present).
+  struct Extent {
+    AgentClass cls{AgentClass::kPerson};
+    Eigen::AlignedBox2d centres;
+    double reach_m{0.0};
+    double speed_mps{0.0};
+  };
+  std::map<int, Extent> extents;
+  const int samples =
+      std::max(2, static_cast<int>(std::ceil(window_s / kExtentSampleS - 1e-9)) + 1);
+  const double sample_s = window_s / (samples - 1);
+  for (int k = 0; k < samples; ++k) {
+    const double t_s = k == samples - 1 ? t_end_s : t_begin_s + sample_s * k;
     for (const AgentState& a : world.StateAt(t_s)) {
-      Dynamic* d = nullptr;
-      auto it = s.dynamic.find(a.id);
-      if (a.cls == AgentClass::kPerson) {
-        if (it == s.dynamic.end()) {
-          Dynamic& fresh = s.dynamic[a.id];
-          fresh.label = {HitKind::kPerson, a.id};
-          fresh.reflectivity = kPersonReflectivity;
-          const BodyMesh& mesh = world.mesh(a.id);
-          fresh.num_vertices = mesh.num_vertices();
-          fresh.triangles = mesh.triangles();
-        }
-        continue;
-      }
-      if (it == s.dynamic.end()) {
-        Dynamic& fresh = s.dynamic[a.id];
-        fresh.label = {HitKind::kVehicle, a.id};
-        fresh.reflectivity = kVehicleReflectivity;
-        fresh.num_vertices = 8;
-        fresh.triangles = BoxTriangles();
-        it = s.dynamic.find(a.id);
-      }
-      d = &it->second;
-      if (!d->in_window) {
-        if (d->num_steps != steps || !d->geometry) s.MakeGeometry(d, steps);
-        std::fill(d->present.begin(), d->present.end(), 0);
-        d->in_window = true;
-      }
-      d->present[k] = 1;
-      VehicleBox(a, s.StepVertices(*d, k));
+      Extent& e = extents[a.id];
+      e.cls = a.cls;
+      e.centres.extend(a.p_W);
+      e.speed_mps = std::max(e.speed_mps, a.v_W.norm());
+      e.reach_m = a.cls == AgentClass::kPerson
+                      ? BodyMesh::kMaxReachM
+                      : 0.5 * std::hypot(a.box_size_m.x(), a.box_size_m.y());
     }
   }
-  // Persons: mark presence, then pose them in parallel (BodyMesh::Pose and
-  // World::PersonPoseAt may run concurrently).
-  std::vector<std::pair<int, Dynamic*>> persons;
-  for (int k = 0; k < steps; ++k) {
-    for (int id : persons_at[k]) {
-      Dynamic& d = s.dynamic.at(id);
-      if (!d.in_window) {
-        if (d.num_steps != steps || !d.geometry) s.MakeGeometry(&d, steps);
-        std::fill(d.present.begin(), d.present.end(), 0);
-        d.in_window = true;
-        persons.emplace_back(id, &d);
-      }
-      d.present[k] = 1;
+
+  // Visits: the times some ray may meet each object.
+  std::vector<Visit> visits;
+  std::vector<TimeInterval> intervals;
+  for (const auto& [id, e] : extents) {
+    const double radius_m =
+        e.reach_m + 0.5 * e.centres.diagonal().norm() + e.speed_mps * sample_s;
+    intervals.clear();
+    for (const RayCoverage& c : coverage) c.Intervals(e.centres.center(), radius_m, &intervals);
+    // Visits closer than one step apart cost less as one.
+    MergeIntervals(&intervals, max_step_s);
+    const bool person = e.cls == AgentClass::kPerson;
+    if (person && !s.topologies.contains(id)) {
+      const BodyMesh& mesh = world.mesh(id);
+      s.topologies[id] =
+          std::make_unique<MovingMesh::Topology>(mesh.triangles(), mesh.num_vertices());
+    }
+    const MovingMesh::Topology& topology = person ? *s.topologies[id] : BoxTopology();
+    for (const auto& [first_s, last_s] : intervals) {
+      // A little wider than the rays' times, so that the first and last ray
+      // lie inside whatever the rounding of Embree's float ray time.
+      const double t0_s = std::max(t_begin_s, first_s - kVisitMarginS);
+      const double t1_s = std::min(t_end_s, last_s + kVisitMarginS);
+      const int steps = std::max(2, static_cast<int>(std::ceil((t1_s - t0_s) / max_step_s - 1e-9)) + 1);
+      visits.push_back({.id = id,
+                        .cls = e.cls,
+                        .label = {person ? HitKind::kPerson : HitKind::kVehicle, id},
+                        .reflectivity = person ? kPersonReflectivity : kVehicleReflectivity,
+                        .mesh = MovingMesh(topology, steps, t0_s, t1_s)});
     }
   }
-  tbb::parallel_for(std::size_t{0}, persons.size(), [&](std::size_t i) {
-    const auto [id, d] = persons[i];
-    const BodyMesh& mesh = world.mesh(id);
-    std::vector<Eigen::Vector3f> posed(mesh.num_vertices());
-    for (int k = 0; k < steps; ++k) {
-      if (!d->present[k]) continue;
-      mesh.Pose(world.PersonPoseAt(id, step_time(k)), posed);
-      std::span<float> out = s.StepVertices(*d, k);
-      for (std::size_t v = 0; v < posed.size(); ++v) {
-        for (int j = 0; j < 3; ++j) out[3 * v + j] = posed[v][j];
-      }
-    }
-  });
-  // Commit the window; drop whoever has left.
-  for (auto it = s.dynamic.begin(); it != s.dynamic.end();) {
-    Dynamic& d = it->second;
-    if (!d.in_window) {
-      if (d.geometry) {
-        rtcDetachGeometry(s.dynamic_scene, d.geom_id);
-        rtcReleaseGeometry(d.geometry);
-      }
-      it = s.dynamic.erase(it);
-      continue;
-    }
-    s.HoldAbsentSteps(d);
-    for (int k = 0; k < steps; ++k) rtcUpdateGeometryBuffer(d.geometry, RTC_BUFFER_TYPE_VERTEX, k);
-    rtcCommitGeometry(d.geometry);
-    ++it;
+  // BodyMesh::Pose, World::AgentAt and World::PersonPoseAt may run concurrently.
+  tbb::parallel_for(std::size_t{0}, visits.size(),
+                    [&](std::size_t i) { Impl::Pose(world, visits[i]); });
+  s.visits.clear();
+  s.chunks.clear();
+  s.num_poses = 0;
+  for (Visit& v : visits) {
+    if (!v.mesh.AnyPresent()) continue;
+    s.num_poses += v.mesh.num_steps();
+    const auto visit = static_cast<std::uint32_t>(s.visits.size());
+    for (int c = 0; c < v.mesh.num_chunks(); ++c) s.chunks.push_back({visit, static_cast<std::uint32_t>(c)});
+    s.visits.push_back(std::move(v));
   }
-  s.dynamic_by_geom.clear();
-  for (const auto& [id, d] : s.dynamic) {
-    if (d.geom_id >= s.dynamic_by_geom.size()) s.dynamic_by_geom.resize(d.geom_id + 1, nullptr);
-    s.dynamic_by_geom[d.geom_id] = &d;
-  }
+  s.num_objects = static_cast<int>(extents.size());
+  std::erase_if(s.topologies, [&](const auto& t) { return !extents.contains(t.first); });
+  rtcSetGeometryUserPrimitiveCount(s.visit_geometry, static_cast<unsigned>(s.chunks.size()));
+  rtcCommitGeometry(s.visit_geometry);
   rtcCommitScene(s.dynamic_scene);
   rtcCommitGeometry(s.dynamic_instance);
   rtcCommitScene(s.top);
@@ -499,8 +516,9 @@ void LaserScene::Update(const World& world, double t_begin_s, double t_end_s,
 
 TrueHit LaserScene::Cast(const SceneRay& ray) const {
   const Impl& s = *impl_;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  CastContext context;
+  rtcInitIntersectContext(&context.embree);
+  context.t_s = ray.t_s;
   RTCRayHit rh;
   rh.ray.org_x = static_cast<float>(ray.origin_W.x());
   rh.ray.org_y = static_cast<float>(ray.origin_W.y());
@@ -508,7 +526,8 @@ TrueHit LaserScene::Cast(const SceneRay& ray) const {
   rh.ray.dir_x = static_cast<float>(ray.direction_W.x());
   rh.ray.dir_y = static_cast<float>(ray.direction_W.y());
   rh.ray.dir_z = static_cast<float>(ray.direction_W.z());
-  // Embree's time is a fraction of the window (STYLE.md, 4: convert at the boundary).
+  // Embree's time is a fraction of the window (STYLE.md, 4: convert at the
+  // boundary); the visits read the exact time from the context.
   const double window_s = s.t_end_s - s.t_begin_s;
   const double time = std::clamp((ray.t_s - s.t_begin_s) / window_s, 0.0, 1.0);
   rh.ray.time = static_cast<float>(time);
@@ -517,15 +536,14 @@ TrueHit LaserScene::Cast(const SceneRay& ray) const {
   rh.ray.flags = 0;
   rh.ray.tnear = 0.0f;
   const float tfar = static_cast<float>(ray.max_distance_m);
-  const int segment = std::min(static_cast<int>(time * (s.num_steps - 1)), s.num_steps - 2);
   FiringRng foliage_rng(ray.foliage_key, ray.index);
-  // A ray passes foliage and absent objects by starting again just behind them;
-  // each pass moves at least 0.1 mm, so a bounded number of passes suffices.
+  // A ray passes foliage by starting again just behind where it entered; each
+  // pass moves at least 0.1 mm, so a bounded number of passes suffices.
   for (int pass = 0; pass < 64; ++pass) {
     rh.ray.tfar = tfar;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(s.top, &context, &rh);
+    rtcIntersect1(s.top, &context.embree, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
     const double distance_m = rh.ray.tfar;
     TrueHit hit;
@@ -547,10 +565,10 @@ TrueHit LaserScene::Cast(const SceneRay& ray) const {
         stop = entering && foliage_rng.Uniform() >= info.transmittance;
       }
     } else {
-      const Dynamic& d = *s.dynamic_by_geom[rh.hit.geomID];
-      hit.label = d.label;
-      hit.reflectivity = d.reflectivity;
-      stop = d.present[segment] && d.present[segment + 1];
+      // Absent objects were passed by inside VisitIntersect.
+      const Visit& v = s.visits[s.chunks[rh.hit.primID].visit];
+      hit.label = v.label;
+      hit.reflectivity = v.reflectivity;
     }
     if (stop) return hit;
     rh.ray.tnear = static_cast<float>(distance_m + 1e-4);
@@ -582,7 +600,8 @@ double LaserScene::CastStatic(const SceneRay& ray) const {
 }
 
 int LaserScene::num_static_triangles() const { return impl_->static_triangles; }
-int LaserScene::num_dynamic_objects() const { return static_cast<int>(impl_->dynamic.size()); }
-int LaserScene::num_time_steps() const { return impl_->num_steps; }
+int LaserScene::num_dynamic_objects() const { return impl_->num_objects; }
+int LaserScene::num_visits() const { return static_cast<int>(impl_->visits.size()); }
+int LaserScene::num_poses() const { return impl_->num_poses; }
 
 }  // namespace footfall

@@ -2,10 +2,12 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "sensors/sim/firing.h"
+#include "sensors/sim/ray_coverage.h"
 #include "sim/scene.h"
 #include "sim/world.h"
 
@@ -40,20 +42,24 @@ struct SceneRay {
 /// crown and out without a second draw, so the share of rays that cross a crown
 /// is its transmittance.
 ///
-/// Exact time. Update poses every person present in the window (the person's
-/// articulated BodyMesh at World::PersonPoseAt) and every vehicle box at K
-/// evenly spaced times t_k from t_begin_s to t_end_s, K - 1 = ceil(window /
-/// max_step_s), and gives Embree all K vertex sets as linear motion blur.
-/// A ray at time t then meets the geometry interpolated between the two poses
-/// around t. Where the motion is smooth the error against the exact pose at t
+/// Exact time. Update gives each person and vehicle of the window one
+/// MovingMesh per visit: a time interval during which some ray may meet it
+/// (RayCoverage: a spinning sensor looks at a person for a few milliseconds of
+/// each turn); rays at other times pass it by. A visit is posed (the person's
+/// articulated BodyMesh at World::PersonPoseAt, a vehicle's box) at K evenly
+/// spaced times t_k from its first to its last time, K - 1 = ceil(duration /
+/// max_step_s), and a ray meets the mesh interpolated linearly between the two
+/// poses around its own time. Embree sees the visits as user primitives, one
+/// per chunk of triangles (MovingMesh explains why).
+/// Where the motion is smooth the error against the exact pose at t
 /// is at most a * step^2 / 8 for a surface accelerating at a (a swinging foot,
 /// about 50 m/s^2: 0.04 mm at a 2.5 ms step); at the kinks of the body model (a
 /// foot lifting or landing, a knee straightening) it is about the change of
 /// velocity times step / 4 (measured up to 9 mm at 10 ms and 3.2 mm at 2.5 ms,
 /// LaserSimulatorTest).
-/// A person or vehicle present at only some of
-/// the t_k is held at its nearest present pose and ignored by rays in steps where
-/// it is absent at either end.
+/// An object absent at some t_k (departing or arriving) is held there at its
+/// nearest present pose and ignored by rays in steps where it is absent at
+/// either end.
 ///
 /// Threads. Update is not thread-safe and must not run during a Cast; Cast and
 /// CastStatic may run concurrently (Embree: modify, commit, then trace).
@@ -68,10 +74,12 @@ class LaserScene {
   LaserScene(const LaserScene&) = delete;
   LaserScene& operator=(const LaserScene&) = delete;
 
-  /// Poses the people and vehicles of [t_begin_s, t_end_s].
+  /// Poses the people and vehicles of [t_begin_s, t_end_s] for the rays that
+  /// `coverage` describes (one per sensor; rays cast later must be among them).
   /// @pre t_begin_s < t_end_s; `world` can answer for that interval
   /// (advanced to t_end_s, nothing before t_begin_s forgotten); max_step_s > 0.
-  void Update(const World& world, double t_begin_s, double t_end_s, double max_step_s);
+  void Update(const World& world, double t_begin_s, double t_end_s, double max_step_s,
+              const std::vector<RayCoverage>& coverage);
 
   /// The nearest surface along `ray` at the ray's time, with its label.
   /// @pre Update was called and ray.t_s lies in its window.
@@ -83,7 +91,9 @@ class LaserScene {
   int num_static_triangles() const;
   /// People and vehicles in the current window.
   int num_dynamic_objects() const;
-  int num_time_steps() const;
+  /// Their visits in the current window, and the poses of all visits.
+  int num_visits() const;
+  int num_poses() const;
 
  private:
   struct Impl;

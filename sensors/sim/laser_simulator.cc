@@ -1,6 +1,7 @@
 #include "sensors/sim/laser_simulator.h"
 
 #include <array>
+#include <cmath>
 #include <optional>
 
 #include <tbb/blocked_range.h>
@@ -73,6 +74,9 @@ void LaserSimulator::AppendColumn(Unit& u, const LaserSensor& sensor, LaserOutpu
     u.sweep->X_WS = sensor.X_WS;
     u.sweep->num_lasers = m.num_lasers();
     u.sweep->t_start_s = u.column_returns[0].t_s;
+    // One revolution's returns, with a column to spare: no reallocation.
+    const double columns = 1.0 / (m.config().rotation_rate_hz * m.column_period_s());
+    u.sweep->returns.reserve(static_cast<std::size_t>((std::ceil(columns) + 1) * m.num_lasers()));
     // Whole only if it starts with the revolution's first column.
     u.sweep_whole = column == 0 || m.SweepOfColumn(column - 1) != sweep;
   }
@@ -97,8 +101,12 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
   tbb::task_arena arena(threads);
 
   // Every firing of every sensor in the interval, then one parallel cast.
-  std::vector<Firing> firings;
-  std::vector<int> unit_of;
+  // Scratch kept across calls: fresh buffers of this size cost page faults.
+  std::vector<Firing>& firings = scratch_firings_;
+  std::vector<int>& unit_of = scratch_unit_of_;
+  std::vector<LaserReturn>& returns = scratch_returns_;
+  firings.clear();
+  unit_of.clear();
   for (const auto& unit : units_) {
     if (unit->lda) {
       unit->lda->FiringsIn(t_begin_s, t_end_s, &firings);
@@ -107,9 +115,19 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
     }
     unit_of.resize(firings.size(), unit->id);
   }
-  std::vector<LaserReturn> returns(firings.size());
+  // Where and when each sensor's rays look, so the scene poses only what they can meet.
+  std::vector<RayCoverage> coverage;
+  for (const LaserSensor& sensor : sensors_) {
+    coverage.emplace_back(sensor.X_WS.translation().head<2>(), options_.motion_step_s);
+  }
+  for (std::size_t i = 0; i < firings.size(); ++i) {
+    const Eigen::Isometry3d& X_WS = sensors_[unit_of[i]].X_WS;
+    coverage[unit_of[i]].Add(X_WS * firings[i].origin_S, X_WS.linear() * firings[i].direction_S,
+                             firings[i].t_s);
+  }
+  returns.resize(firings.size());
   arena.execute([&] {
-    scene_.Update(world, t_begin_s, t_end_s, options_.motion_step_s);
+    scene_.Update(world, t_begin_s, t_end_s, options_.motion_step_s, coverage);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, firings.size(), 256),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                         for (std::size_t i = range.begin(); i != range.end(); ++i) {

@@ -101,6 +101,9 @@ class LaserSimulator {
   bool started_{false};
   double next_begin_s_{0.0};
   std::int64_t firings_{0};
+  std::vector<Firing> scratch_firings_;
+  std::vector<int> scratch_unit_of_;
+  std::vector<LaserReturn> scratch_returns_;
 };
 
 }  // namespace footfall

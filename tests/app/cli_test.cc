@@ -69,5 +69,30 @@ TEST(CliTest, RunRejectsBadOverridesBeforeWritingAnything) {
   EXPECT_FALSE(std::system("test -e /tmp/footfall_cli_never") == 0);
 }
 
+TEST(CliTest, SensorKeysFollowTheirType) {
+  // An HDL-64E key on an LD-A entry is unknown there.
+  Result r = RunFootfall(
+      "scenario check scenarios/ci_close_crossing/scenario.yaml --set sensors.0.rotation_rate_hz=10");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("unknown key 'rotation_rate_hz'"));
+  r = RunFootfall("scenario check scenarios/ci_close_crossing/scenario.yaml --set sensors.0.rate_hz=0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("rate_hz: 0 is out of range"));
+}
+
+TEST(CliTest, TrackerNeedsSensorsOfItsInputType) {
+  Result r = RunFootfall(
+      "scenario check scenarios/ci_close_crossing/scenario.yaml --set 'tracker={type: sdat}'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("a sdat tracker needs a sensor of type hdl64e"));
+  r = RunFootfall("scenario check scenarios/ci_close_crossing/scenario.yaml "
+                  "--set 'tracker={type: cui_laser, sensors: floor_scaner}'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("tracker.sensors names 'floor_scaner', which is not a sensor"));
+  r = RunFootfall("scenario check scenarios/ci_close_crossing/scenario.yaml "
+                  "--set 'tracker={type: cui_laser}'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
 }  // namespace
 }  // namespace footfall

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "base/input_error.h"
+#include "sensors/io/scan_log.h"
 
 namespace footfall {
 namespace {
@@ -50,6 +52,70 @@ TEST_F(RunTest, SameScenarioAndSeedGiveByteIdenticalOutputs) {
   // gt.csv has a header and one row per person per frame present.
   const std::string gt = Read(root_ / "a" / "gt.csv");
   EXPECT_EQ(static_cast<std::size_t>(std::count(gt.begin(), gt.end(), '\n')), a.gt_rows + 1);
+}
+
+// Two people crossing in front of an LD-A at the floor (scenarios/ci_close_crossing):
+// the scan log reads back, and gt.csv counts each person's returns.
+TEST_F(RunTest, LaserSensorsWriteTheirStreamsAndTheVisibilityColumns) {
+  Scenario s = LoadScenario("scenarios/ci_close_crossing/scenario.yaml", {"duration_s=6"});
+  const RunSummary summary = RunInto(s, "a");
+  // 30 Hz for 6 s: scans ending by t = 6 s (the first starts at t = 0).
+  EXPECT_EQ(summary.laser_frames, 180);
+  const std::vector<LaserScan> scans = ReadScanLog(root_ / "a" / "lda_floor_scanner.csv");
+  ASSERT_EQ(scans.size(), 180u);
+  std::map<int, int> person_returns;
+  for (const LaserReturn& r : scans.back().returns) {
+    if (r.has_return && r.label.kind == HitKind::kPerson) ++person_returns[r.label.id];
+  }
+  // Both persons, as in the last frame of gt.csv (the last scan ends before t = 6).
+  EXPECT_EQ(person_returns.size(), 2u);
+  const std::string gt = Read(root_ / "a" / "gt.csv");
+  EXPECT_THAT(gt.substr(0, gt.find('\n')), ::testing::EndsWith(",in_roi,returns_floor_scanner"));
+  std::istringstream rows(gt);
+  std::string row;
+  int last_frame_rows = 0;
+  while (std::getline(rows, row)) {
+    if (row.rfind("60,", 0) != 0) continue;
+    const int id = std::stoi(row.substr(row.find(',', row.find(',') + 1) + 1));
+    const int returns = std::stoi(row.substr(row.rfind(',') + 1));
+    EXPECT_EQ(returns, person_returns[id]) << row;
+    ++last_frame_rows;
+  }
+  EXPECT_EQ(last_frame_rows, 2);
+}
+
+TEST_F(RunTest, UnrecordedSensorsOnlyCount) {
+  Scenario s = LoadScenario("scenarios/ci_close_crossing/scenario.yaml",
+                            {"duration_s=2", "sensors.0.record=false"});
+  RunInto(s, "a");
+  EXPECT_FALSE(fs::exists(root_ / "a" / "lda_floor_scanner.csv"));
+  EXPECT_THAT(Read(root_ / "a" / "gt.csv"), HasSubstr("returns_floor_scanner"));
+}
+
+// The whole chain on the CI crossing: LD-A -> laser-only tracker of Cui et al. ->
+// score, and a camera beside the scanner counting visible pixels.
+TEST_F(RunTest, TrackerAndCameraRunWithTheSensors) {
+  Scenario s = LoadScenario(
+      "scenarios/ci_close_crossing/scenario.yaml",
+      {"duration_s=12", "tracker={type: cui_laser}",
+       "sensors=[{name: floor_scanner, type: lda, pose: {position_m: [0, -5, 0.16], yaw_deg: 90}},"
+       " {name: cam, type: camera, pose: {position_m: [0, -8, 2.5], yaw_deg: 90, pitch_deg: 10}}]"});
+  const RunSummary summary = RunInto(s, "a");
+  EXPECT_GE(summary.tracks, 2);
+  for (const char* file : {"tracks.csv", "metrics.json", "camera_cam.mp4", "camera_cam.csv"}) {
+    EXPECT_TRUE(fs::exists(root_ / "a" / file)) << file;
+  }
+  EXPECT_THAT(Read(root_ / "a" / "metrics.json"), HasSubstr("\"mota\""));
+  const std::string gt = Read(root_ / "a" / "gt.csv");
+  EXPECT_THAT(gt.substr(0, gt.find('\n')), ::testing::EndsWith(",returns_floor_scanner,pixels_cam"));
+  // Both walkers are in the camera's view in the middle of the run.
+  std::istringstream rows(gt);
+  std::string row;
+  int seen = 0;
+  while (std::getline(rows, row)) {
+    if (row.rfind("60,", 0) == 0 && std::stoi(row.substr(row.rfind(',') + 1)) > 100) ++seen;
+  }
+  EXPECT_EQ(seen, 2);
 }
 
 TEST_F(RunTest, ResolvedScenarioRepeatsTheRun) {

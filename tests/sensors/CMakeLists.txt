@@ -1,13 +1,22 @@
 # Sensor tests: one executable per target, so that each links only what it tests
 # (the stream and io tests must build without sim/ and Embree).
 file(GLOB sim_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lda_test.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/hdl64e_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/laser_*_test.cc)
+     ${CMAKE_CURRENT_SOURCE_DIR}/hdl64e_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/laser_*_test.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/ray_coverage_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/moving_mesh_test.cc)
 footfall_add_test(sensors_tests SOURCES ${sim_tests} LIBS sensors sensors_io)
 
 file(GLOB io_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/velodyne_*_test.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/scan_log_test.cc)
+     ${CMAKE_CURRENT_SOURCE_DIR}/scan_log_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/ros_*_test.cc)
 if(io_tests)
   footfall_add_test(sensors_io_tests SOURCES ${io_tests} LIBS sensors_io)
+endif()
+
+# Camera model and calibration files, checked against OpenCV's own projectPoints.
+file(GLOB camera_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/camera_*_test.cc)
+if(camera_tests)
+  find_package(OpenCV REQUIRED COMPONENTS core calib3d)
+  footfall_add_test(sensors_camera_tests SOURCES ${camera_tests}
+                    LIBS sensors_io opencv_core opencv_calib3d)
 endif()
 
 file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)

@@ -93,25 +93,35 @@ void RunModel(benchmark::State& state, const LaserSensor& sensor) {
 
 void BM_Hdl64eFull(benchmark::State& state) { RunModel(state, Hdl()); }
 
-// Posing and committing the bodies of one 0.1 s window alone, by motion step.
+// Posing and committing the bodies of one 0.1 s window for the HDL-64E's rays
+// alone, by motion step (0.1 ms units).
 void BM_SceneUpdate(benchmark::State& state) {
   const double step_s = state.range(0) * 1e-4;
   std::unique_ptr<World> world = CrowdedPlaza();
   LaserScene scene(BenchScene());
+  const LaserSensor sensor = Hdl();
+  const Hdl64eModel model(std::get<Hdl64eConfig>(sensor.config), LoadHdl64eCalibration({}));
+  std::vector<Firing> firings;
   std::int64_t k = 0;
   for (auto _ : state) {
     state.PauseTiming();
     const double t0 = kWarmUpS + k * kSweepS, t1 = kWarmUpS + (k + 1) * kSweepS;
     world->AdvanceTo(t1);
+    firings.clear();
+    model.FiringsIn(t0, t1, &firings);
+    std::vector<RayCoverage> coverage{RayCoverage(sensor.X_WS.translation().head<2>(), step_s)};
+    for (const Firing& f : firings) {
+      coverage[0].Add(sensor.X_WS * f.origin_S, sensor.X_WS.linear() * f.direction_S, f.t_s);
+    }
     state.ResumeTiming();
-    scene.Update(*world, t0, t1, step_s);
+    scene.Update(*world, t0, t1, step_s, coverage);
     state.PauseTiming();
     world->ForgetBefore(t1);
     ++k;
     state.ResumeTiming();
   }
   state.counters["objects_in_scene"] = scene.num_dynamic_objects();
-  state.counters["time_steps"] = scene.num_time_steps();
+  state.counters["poses"] = scene.num_poses();
 }
 BENCHMARK(BM_SceneUpdate)->Arg(25)->Arg(100)->Arg(500)->UseRealTime()->Unit(benchmark::kMillisecond);
 void BM_LdaFull(benchmark::State& state) { RunModel(state, Lda()); }

@@ -237,6 +237,25 @@ TEST(BodyMeshTest, VerticesMoveContinuously) {
   }
 }
 
+TEST(BodyMeshTest, StaysWithinItsReachOfTheBodyCentre) {
+  double farthest_m = 0.0;
+  for (const double height_m : {1.50, 1.75, 2.10}) {
+    const BodyShape body = ProportionalBodyShape(height_m, 0.06);
+    const BodyMesh mesh(body);
+    for (const double speed_mps : {0.0, 0.8, 1.4, 2.2}) {
+      const Gait gait = WalkingGait(body, speed_mps);
+      for (double t = 1.0; t < 6.0; t += 0.01) {
+        const GaitPose pose = gait.PoseAt(t);
+        for (const Eigen::Vector3f& v : mesh.Pose(pose)) {
+          farthest_m = std::max(farthest_m, (v.head<2>().cast<double>() - pose.p_W).norm());
+        }
+      }
+    }
+  }
+  EXPECT_LT(farthest_m, BodyMesh::kMaxReachM);
+  EXPECT_GT(farthest_m, 0.5 * BodyMesh::kMaxReachM);  // the bound is not vacuous
+}
+
 TEST(BodyMeshTest, PartsTakeTheBodysColours) {
   BodyShape body = ProportionalBodyShape(1.70, 0.06);
   body.upper_colour = {200, 10, 10};

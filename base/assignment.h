@@ -6,7 +6,8 @@
 
 namespace footfall {
 
-/// Linear assignment: the matching step of every score in metrics/.
+/// Linear assignment: the matching step of every score in metrics/ and of the
+/// trackers' data association (it lives in base so that trackers need not see metrics).
 ///
 /// Why our own solver: CLEAR MOT, IDF1 and HOTA all need an exact optimal
 /// assignment (Kuhn-Munkres / Jonker-Volgenant), never a greedy one, and no

@@ -1,0 +1,57 @@
+#include "app/run_tracker.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "base/atomic_file.h"
+#include "base/random.h"
+#include "trackers/cui/cui_laser_tracker.h"
+#include "trackers/sdat/sdat_tracker.h"
+#include "trackers/tracks.h"
+
+namespace footfall {
+
+RunTracker::RunTracker(const Scenario& scenario) {
+  for (int i : TrackerInputs(scenario)) inputs_.insert(scenario.sensors[i].name);
+  if (scenario.tracker.type == "sdat") {
+    sdat_ = std::make_unique<SdatTracker>(scenario.tracker.sdat,
+                                          DeriveRng(scenario.seed, "tracker/sdat")());
+  } else if (scenario.tracker.type == "cui_laser") {
+    cui_ = std::make_unique<CuiLaserTracker>(scenario.tracker.cui_laser);
+  }
+}
+
+RunTracker::~RunTracker() = default;
+
+void RunTracker::Feed(const LaserOutput& out) {
+  if (sdat_) {
+    for (const LaserSweep& sweep : out.sweeps) {
+      if (inputs_.contains(sweep.sensor_name)) sdat_->AddSweep(sweep);
+    }
+  }
+  if (cui_) {
+    // Several scanners interleaved in time, as the tracker wants them.
+    std::vector<const LaserScan*> scans;
+    for (const LaserScan& scan : out.scans) {
+      if (inputs_.contains(scan.sensor_name)) scans.push_back(&scan);
+    }
+    std::stable_sort(scans.begin(), scans.end(),
+                     [](const LaserScan* a, const LaserScan* b) { return a->t_end_s < b->t_end_s; });
+    for (const LaserScan* scan : scans) cui_->AddScan(*scan);
+  }
+}
+
+int RunTracker::Finish(const Scenario& scenario, const std::filesystem::path& dir) {
+  const std::vector<Track> tracks = sdat_ ? sdat_->Finish() : cui_->Finish();
+  AtomicFile file(dir / "tracks.csv");
+  WriteTracksCsv(file.stream(), tracks, scenario.evaluation.rate_hz, scenario.duration_s);
+  file.Commit();
+  if (sdat_) {
+    AtomicFile tracklets(dir / "tracklets.csv");
+    WriteTrackletsCsv(tracklets.stream(), sdat_->tracklets());
+    tracklets.Commit();
+  }
+  return static_cast<int>(tracks.size());
+}
+
+}  // namespace footfall

@@ -1,0 +1,106 @@
+#include "app/track_command_cui.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "app/output_dir.h"
+#include "base/archive.h"
+#include "base/input_error.h"
+#include "sensors/io/ros_laser_bag.h"
+#include "sensors/io/scan_log.h"
+#include "trackers/cui/cui_laser_tracker.h"
+#include "trackers/tracks.h"
+
+namespace footfall {
+namespace {
+
+std::vector<LaserScan> LoadScans(const TrackCuiOptions& o) {
+  if (o.bag.empty() == o.scan_logs.empty()) {
+    throw InputError(
+        "track cui: give either --bag FILE or --scan-log FILE..., not both or neither");
+  }
+  if (!o.topic.empty() && o.bag.empty()) throw InputError("track cui: --topic needs --bag");
+  std::vector<LaserScan> scans;
+  if (!o.bag.empty()) {
+    scans = ReadRosLaserBag(o.bag, {.topic = o.topic});
+  } else {
+    for (const std::string& file : o.scan_logs) {
+      std::vector<LaserScan> log = ReadScanLog(file);
+      scans.insert(scans.end(), std::make_move_iterator(log.begin()),
+                   std::make_move_iterator(log.end()));
+    }
+  }
+  if (scans.empty()) throw InputError("track cui: the input holds no scans");
+  // Several scanners interleaved by the end of each scan, as the tracker wants.
+  std::stable_sort(scans.begin(), scans.end(),
+                   [](const LaserScan& a, const LaserScan& b) { return a.t_end_s < b.t_end_s; });
+  return scans;
+}
+
+// The first scanner's scan rate: the median time between its scans.
+double ScanRateHz(const std::vector<LaserScan>& scans) {
+  const int first = scans.front().sensor_id;
+  std::vector<double> starts, gaps;
+  for (const LaserScan& s : scans) {
+    if (s.sensor_id == first) starts.push_back(s.t_start_s);
+  }
+  for (std::size_t i = 1; i < starts.size(); ++i) gaps.push_back(starts[i] - starts[i - 1]);
+  if (gaps.empty()) return CuiLaserConfig{}.frame_rate_hz;
+  std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+  const double gap_s = gaps[gaps.size() / 2];
+  if (!(gap_s > 0)) return CuiLaserConfig{}.frame_rate_hz;
+  // To 0.1 Hz: stamps jitter, and 10.03 Hz is the same device as 10 Hz.
+  return std::clamp(std::round(10.0 / gap_s) / 10.0, 0.1, 1000.0);
+}
+
+}  // namespace
+
+int RunTrackCui(const TrackCuiOptions& o) {
+  if (o.out.empty()) throw InputError("track cui: --out DIR is required");
+  const std::vector<LaserScan> scans = LoadScans(o);
+  CuiLaserConfig config;
+  config.frame_rate_hz = ScanRateHz(scans);
+  // Read over the data's defaults: keys absent from the file keep them.
+  Archive archive =
+      o.config.empty()
+          ? Archive::ForReadingText("{}", "--set", std::filesystem::current_path(), o.overrides)
+          : Archive::ForReading(o.config, o.overrides);
+  archive.ReadRoot(&config);
+
+  CuiLaserTracker tracker(config);
+  for (const LaserScan& s : scans) tracker.AddScan(s);
+  const std::vector<Track> tracks = tracker.Finish();
+
+  OutputDir out(o.out);
+  {
+    std::ofstream csv(out.staging() / "tracks.csv");
+    WriteTracksCsv(csv, tracks, config.frame_rate_hz, scans.back().t_end_s);
+    std::ofstream yaml(out.staging() / "cui.yaml");
+    yaml << WriteYaml(config);
+    if (!csv || !yaml) throw InputError(o.out + ": cannot write tracks.csv and cui.yaml");
+  }
+  out.Commit();
+  std::cout << "track cui: " << scans.size() << " scans over " << scans.back().t_end_s
+            << " s, frame rate " << config.frame_rate_hz << " Hz: " << tracks.size()
+            << " tracks -> " << (std::filesystem::path(o.out) / "tracks.csv").string() << "\n";
+  return static_cast<int>(tracks.size());
+}
+
+void AddTrackCuiCommand(CLI::App& track) {
+  auto options = std::make_shared<TrackCuiOptions>();
+  CLI::App* cmd = track.add_subcommand(
+      "cui",
+      "Laser-only people tracking after Cui et al. 2005 (docs/cui.md) on recorded 2D scans:\n"
+      "a ROS 1 bag of sensor_msgs/LaserScan or footfall LD-A scan logs. Writes tracks.csv.");
+  cmd->add_option("--bag", options->bag, "ROS 1 bag with sensor_msgs/LaserScan messages");
+  cmd->add_option("--topic", options->topic, "LaserScan topic (default: the bag's only one)");
+  cmd->add_option("--scan-log", options->scan_logs, "footfall LD-A scan log(s), one per scanner");
+  cmd->add_option("--config", options->config, "YAML with CuiLaserConfig keys (docs/cui.md)");
+  cmd->add_option("--set", options->overrides, "override a configuration key: key=value");
+  cmd->add_option("--out", options->out, "output folder (created or replaced)")->required();
+  cmd->callback([options] { RunTrackCui(*options); });
+}
+
+}  // namespace footfall

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace footfall {
+
+/// `footfall track cui (--bag FILE [--topic T] | --scan-log FILE...) [--config
+/// cui.yaml] [--set key=value]... --out DIR`: runs the laser-only tracker of Cui
+/// et al. 2005 (trackers/cui, docs/cui.md) on recorded scans, without the
+/// simulator: a ROS 1 bag of sensor_msgs/LaserScan (one scanner, in its own
+/// frame) or footfall's own LD-A scan logs (one file per scanner, world frame).
+/// Writes DIR/tracks.csv (docs/formats.md, sampled at the tracker's frame rate
+/// over the recording) and DIR/cui.yaml (the resolved configuration). Unless
+/// the configuration sets frame_rate_hz, it is the first scanner's scan rate.
+/// Registers `cui` under `footfall track` (app/track_command.cc).
+void AddTrackCuiCommand(CLI::App& track);
+
+/// What the command does, for tests: returns the number of tracks written.
+/// @throws InputError for bad files, flags and configuration values.
+struct TrackCuiOptions {
+  std::string bag{};                     ///< --bag
+  std::string topic{};                   ///< --topic
+  std::vector<std::string> scan_logs{};  ///< --scan-log
+  std::string config{};                  ///< --config
+  std::vector<std::string> overrides{};  ///< --set
+  std::string out{};                     ///< --out
+};
+int RunTrackCui(const TrackCuiOptions& options);
+
+}  // namespace footfall

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <filesystem>
+
+#include "base/archive.h"
+#include "sensors/stream/camera.h"
+
+namespace footfall {
+
+/// The keys of a `sensors:` entry of `type: camera` (docs/camera.md): a
+/// calibrated colour camera rendered with OSMesa. The pose is the entry's
+/// `pose` (X_WS, base/pose_config.h) with the optical axis along the sensor's
+/// +x (CameraFromSensorFrame): yaw_deg turns the camera about the vertical,
+/// pitch_deg 35 tilts it 35 degrees down towards the ground.
+///
+/// Defaults imitate the camera of Cui et al. (2005, Sec. VII): "4.5mm lens with
+/// a diagonal angle of about 98degree, and a slant angle of 30-45 degree
+/// towards the ground"; 640 x 480 and 15 frames per second (Sec. VII states
+/// neither; the figures' frame numbers and their real-time claim fit a
+/// 640 x 480 video camera at 15 fps). The focal length in pixels follows from
+/// the diagonal field of view: fx = fy = (diagonal / 2) / tan(fov / 2), 347.7
+/// px at the defaults (a 4.5 mm lens over 12.9 um pixels). The paper's lens
+/// distorted (a 98 degree lens does), but its coefficients are not given, so
+/// distortion is zero unless set here or by a calibration file.
+///
+///   sensors:
+///     - name: cam0
+///       type: camera
+///       pose: {position_m: [0, -8, 4], yaw_deg: 90, pitch_deg: 35}
+///       fps: 15
+///       noise_sigma: 2
+struct CameraConfig {
+  int width_px{640};   ///< @pre in [16, 8192]
+  int height_px{480};  ///< @pre in [16, 8192]
+  /// Diagonal field of view of the undistorted pinhole. @pre in (1, 170)
+  double diagonal_fov_deg{98.0};
+  double fps{15.0};             ///< Frames at t = k / fps. @pre in (0, 240]
+  CameraDistortion distortion;  ///< k1, k2, p1, p2, k3 (OpenCV). Each in [-10, 10].
+  /// An OpenCV FileStorage YAML file (sensors/io/camera_calibration_io.h); when
+  /// set, its image size, camera matrix and distortion replace width_px,
+  /// height_px, diagonal_fov_deg and distortion (its pose, if any, is ignored:
+  /// the pose is the sensor entry's).
+  std::filesystem::path calibration;
+
+  /// Shutter time; motion blur spreads over [t - exposure_s, t]. @pre in [0, 1]
+  double exposure_s{0.01};
+  /// Linear scale of the rendered intensity before 8-bit clipping. @pre in (0, 16]
+  double gain{1.0};
+  /// Sensor noise, 1-sigma in 8-bit digital numbers, Gaussian, independent per
+  /// pixel and channel. @pre in [0, 64]
+  double noise_sigma{0.0};
+  /// Images averaged over the exposure for motion blur; 1 renders the frame's
+  /// instant only. @pre in [1, 64]
+  int motion_blur_subframes{1};
+
+  /// The body ellipse of ground truth (Cui et al. Fig. 2b): a person of this
+  /// height and width standing upright on their ground point. @pre > 0
+  double ellipse_height_m{1.70};
+  double ellipse_width_m{0.50};  ///< @pre > 0
+
+  void Serialize(Archive& a);
+};
+
+/// The camera's calibration: intrinsics and distortion from `config` (or its
+/// calibration file), X_WC = X_WS * CameraFromSensorFrame().
+/// @throws InputError when the calibration file cannot be read.
+CameraCalibration MakeCameraCalibration(const CameraConfig& config, const Eigen::Isometry3d& X_WS);
+
+/// fx = fy for a pinhole of this size and diagonal field of view.
+double FocalLengthFromDiagonalFov(int width_px, int height_px, double diagonal_fov_deg);
+
+}  // namespace footfall

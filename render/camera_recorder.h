@@ -1,0 +1,77 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "render/camera_config.h"
+#include "render/camera_renderer.h"
+#include "sim/scene.h"
+#include "sim/world.h"
+
+namespace footfall {
+
+/// What `footfall run` does with one camera (docs/formats.md, "Camera
+/// outputs"): renders each frame, writes
+///   - `camera_NAME.mp4`: the camera's images with the ground-truth body
+///     ellipses drawn in each person's colour;
+///   - `camera_NAME.csv`: per frame, one row per person present: visible
+///     pixels, their bounding box and the body ellipse;
+///   - `camera_NAME.yaml`: the calibration (OpenCV FileStorage, with pose);
+/// and answers how many pixels each person had in the latest frame (the
+/// `pixels_NAME` column of gt.csv). Nothing appears until Finish(): a recorder
+/// destroyed without it (an exception) leaves no file behind.
+///
+///   // SensorSpec spec (type camera) with CameraConfig spec.camera:
+///   CameraRecorder camera(scenario.scene, spec.camera,
+///                         spec.pose.ToIsometry() * CameraFromSensorFrame(),
+///                         spec.name, scenario.seed, out_dir);
+///   for (std::int64_t k = 0; camera.FrameTime(k) <= scenario.duration_s; ++k) {
+///     world.AdvanceTo(camera.FrameTime(k));   // with the rest of the run's sensors
+///     camera.Frame(world, camera.FrameTime(k));
+///     int pixels = camera.Pixels(person_id);  // 0 when not visible
+///   }
+///   camera.Finish();
+///
+/// Frame k is at FrameTime(k) = k / fps; Frame must be called for k = 0, 1, 2,
+/// ... in order. With motion blur, the world must still answer for
+/// [t - exposure_s, t] (do not ForgetBefore past it). Not copyable.
+class CameraRecorder {
+ public:
+  /// @param X_WC the camera's pose (OpenCV axes), usually
+  ///   sensor_pose.ToIsometry() * CameraFromSensorFrame().
+  /// @param out_dir an existing folder.
+  /// @throws InputError when the calibration or a scene mesh cannot be read or
+  /// the outputs cannot be opened.
+  CameraRecorder(const SceneConfig& scene, const CameraConfig& config,
+                 const Eigen::Isometry3d& X_WC, const std::string& name, std::uint64_t master_seed,
+                 const std::filesystem::path& out_dir);
+  ~CameraRecorder();
+  CameraRecorder(const CameraRecorder&) = delete;
+  CameraRecorder& operator=(const CameraRecorder&) = delete;
+
+  /// k / fps.
+  double FrameTime(std::int64_t k) const;
+  /// Renders and records the next frame. @pre t_s == FrameTime(frames()).
+  void Frame(const World& world, double t_s);
+  /// Visible pixels of person `id` in the latest frame; 0 when absent or hidden.
+  int Pixels(int id) const;
+  /// The latest frame (image and ground truth). @pre frames() > 0.
+  const CameraFrame& latest() const;
+  std::int64_t frames() const { return frames_; }
+  /// Closes the video and commits all three files. @throws InputError.
+  void Finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::int64_t frames_{0};
+};
+
+/// The CSV header of camera_NAME.csv (documented in docs/formats.md).
+extern const char* const kCameraCsvHeader;
+
+}  // namespace footfall

@@ -1,0 +1,96 @@
+#pragma once
+
+#include <array>
+#include <memory>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace footfall {
+
+/// A triangle mesh of fixed topology in motion over [t0_s, t1_s]: posed at
+/// num_steps evenly spaced times t_k, each vertex moving linearly from one
+/// pose to the next (what Embree's linear motion blur does), intersected with a
+/// ray at the ray's own time.
+///
+/// Why not Embree's own motion-blur triangles: a person is met by a spinning
+/// sensor's rays for a few milliseconds of each turn, so the scene changes its
+/// bodies every window, and Embree's motion-blur BVH build costs about 0.4 ms
+/// per 828-triangle body (measured, docs/benchmarks.md), far more than the
+/// rays that meet it. Here the mesh is cut into chunks of kChunk consecutive
+/// triangles (a body's triangles go round its limbs ring by ring, so a chunk
+/// is a small patch), each with one box per time segment that holds the chunk
+/// at both ends of the segment and so, moving linearly, in between. The scene
+/// gives Embree one user primitive per chunk, bounded by the union of its
+/// boxes (a cheap BVH build over boxes); a ray that reaches a chunk tests its
+/// segment's box, then the chunk's triangles as posed at the ray's time.
+/// Building costs one pass over the vertices.
+///
+/// Steps may be marked absent (the object not yet there, or gone): a ray in a
+/// segment with an absent end meets nothing.
+class MovingMesh {
+ public:
+  static constexpr int kChunk = 8;
+  using Triangle = std::array<std::uint32_t, 3>;
+
+  /// What every pose of one object shares: its triangles, cut into chunks, and
+  /// the vertices each chunk uses.
+  struct Topology {
+    /// @pre every index < num_vertices.
+    Topology(std::span<const Triangle> triangles, int num_vertices);
+    int num_vertices;
+    struct Chunk {
+      std::vector<std::uint32_t> vertices;  ///< Mesh vertex indices, ascending.
+      /// Corners as positions in `vertices`.
+      std::vector<std::array<std::uint8_t, 3>> triangles;
+    };
+    std::vector<Chunk> chunks;
+  };
+
+  /// @pre num_steps >= 2, t0_s < t1_s; `topology` outlives the mesh.
+  MovingMesh(const Topology& topology, int num_steps, double t0_s, double t1_s);
+
+  double t0_s() const { return t0_s_; }
+  double t1_s() const { return t1_s_; }
+  int num_steps() const { return num_steps_; }
+  /// Time of step k.
+  double StepTime(int k) const;
+  /// The vertices of step k, to fill (world frame).
+  std::span<Eigen::Vector3f> Step(int k);
+  void SetPresent(int k, bool present) { present_[k] = present; }
+  bool present(int k) const { return present_[k]; }
+  bool AnyPresent() const;
+
+  /// Fills absent steps with the nearest present pose and builds the boxes.
+  /// @pre AnyPresent(); every present step filled.
+  void Finish();
+  int num_chunks() const { return num_chunks_; }
+  /// Holds chunk c over the whole motion. @pre Finish() was called.
+  const Eigen::AlignedBox3f& ChunkBounds(int c) const { return chunk_bounds_[c]; }
+
+  struct Hit {
+    float distance_m{0.0f};
+    Eigen::Vector3f normal{0.0f, 0.0f, 1.0f};  ///< Unnormalised geometric normal.
+  };
+  /// The nearest point of chunk c as posed at t_s along origin + s * direction
+  /// with tnear <= s < tfar, if any. @pre Finish() was called.
+  bool IntersectChunk(int c, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
+                      double t_s, float tnear, float tfar, Hit* hit) const;
+
+ private:
+  const Topology* topology_;
+  int num_vertices_;
+  int num_steps_;
+  double t0_s_;
+  double t1_s_;
+  std::vector<Eigen::Vector3f> vertices_;  // num_steps * num_vertices
+  std::vector<std::uint8_t> present_;
+  int num_chunks_;
+  std::vector<Eigen::AlignedBox3f> boxes_;  // (num_steps - 1) * num_chunks, by segment
+  std::vector<Eigen::AlignedBox3f> chunk_bounds_;
+};
+
+}  // namespace footfall

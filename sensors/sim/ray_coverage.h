@@ -1,0 +1,67 @@
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace footfall {
+
+/// A closed time interval [first, second], seconds.
+using TimeInterval = std::pair<double, double>;
+
+/// When one sensor's rays look in which horizontal direction, so that the scene
+/// poses a person or vehicle only for the times some ray can meet it.
+///
+/// A spinning sensor looks at any one direction for a moment of each turn: an
+/// HDL-64E at 10 Hz sweeps a person 5 m away (about 1 m wide with swinging arms
+/// and stride) in about 3.5 ms of its 100 ms, an LD-A in under 1 ms of 33 ms.
+/// Posing every body at every motion-blur step of the whole window (the obvious
+/// way) therefore costs some thirty times what the rays need.
+///
+/// The rays of a window are binned by the horizontal azimuth of their direction
+/// (kNumBins equal bins), each bin keeping the time intervals of its rays: a ray
+/// within `join_s` of the bin's latest extends its last interval, a later one
+/// opens a new interval (the sensor looking that way again one turn later). An object whose horizontal extent lies within the disc (c, r) can be
+/// met by a ray only if that ray's horizontal line passes within r of c; a ray
+/// leaving from at most `spread` beside the sensor's reference point o then has
+/// its azimuth within asin((r + spread) / |c - o|) of the direction from o to
+/// c, so the times of the bins of that angular interval contain every ray that
+/// can meet the object. Conservative by construction: the vertical and the
+/// rays' reach are ignored, bins touched at all count whole.
+class RayCoverage {
+ public:
+  /// 0.5 degree bins: finer than any object's angular width within 100 m.
+  static constexpr int kNumBins = 720;
+
+  /// @param origin_W the sensor's reference point (its horizontal position).
+  /// @param join_s see above. @pre join_s >= 0.
+  RayCoverage(const Eigen::Vector2d& origin_W, double join_s);
+
+  /// Records a ray from `origin_W` in direction `direction_W` fired at `t_s`;
+  /// rays should come in firing order (others only cost more intervals).
+  void Add(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W, double t_s);
+
+  /// Appends to `out` the time intervals, sorted and more than join_s apart, of
+  /// the rays that may pass over the disc of `radius_m` around `centre_W`.
+  void Intervals(const Eigen::Vector2d& centre_W, double radius_m,
+                 std::vector<TimeInterval>* out) const;
+
+ private:
+  int BinOf(double azimuth_rad) const;
+  void AddTo(std::vector<TimeInterval>& intervals, double t_s) const;
+
+  Eigen::Vector2d origin_W_;
+  double join_s_;
+  double spread_m_{0.0};  // farthest horizontal ray origin from origin_W_
+  std::vector<std::vector<TimeInterval>> bins_;
+  // Rays with no horizontal direction (straight up or down) meet only what is
+  // above or below the sensor: they count in every direction.
+  std::vector<TimeInterval> vertical_;
+};
+
+/// Sorts `intervals` and merges those that overlap or lie less than `gap_s`
+/// apart. @pre gap_s >= 0.
+void MergeIntervals(std::vector<TimeInterval>* intervals, double gap_s);
+
+}  // namespace footfall

@@ -1,0 +1,65 @@
+#include "trackers/cui/background_model.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "base/input_error.h"
+
+namespace footfall {
+
+ScannerBackground::ScannerBackground(const CuiLaserConfig& config) : config_(config) {}
+
+std::vector<Eigen::Vector2d> ScannerBackground::Subtract(const LaserScan& scan) {
+  if (!started_) {
+    started_ = true;
+    num_beams_ = scan.returns.size();
+    learning_end_s_ = scan.t_start_s + config_.background_learning_s;
+  }
+  if (scan.returns.size() != num_beams_) {
+    throw InputError("scanner '" + scan.sensor_name + "' (id " + std::to_string(scan.sensor_id) +
+                     "), scan " + std::to_string(scan.index) + ": " +
+                     std::to_string(scan.returns.size()) + " beams; expected " +
+                     std::to_string(num_beams_) + " as in its first scan");
+  }
+  std::vector<Eigen::Vector2d> moving;
+  if (!learned_) {
+    if (scan.t_end_s <= learning_end_s_) {
+      Learn(scan);
+      return moving;
+    }
+    Fix();
+  }
+  for (std::size_t j = 0; j < num_beams_; ++j) {
+    const LaserReturn& r = scan.returns[j];
+    if (!r.has_return || r.range_m > config_.max_range_m) continue;
+    if (r.range_m < background_range_m_[j] - config_.background_margin_m) {
+      moving.push_back(r.p_W.head<2>());
+    }
+  }
+  return moving;
+}
+
+void ScannerBackground::Learn(const LaserScan& scan) {
+  for (const LaserReturn& r : scan.returns) {
+    learning_ranges_m_.push_back(r.has_return ? static_cast<float>(r.range_m)
+                                              : std::numeric_limits<float>::infinity());
+  }
+}
+
+void ScannerBackground::Fix() {
+  learned_ = true;
+  background_range_m_.assign(num_beams_, std::numeric_limits<double>::infinity());
+  const std::size_t scans = num_beams_ == 0 ? 0 : learning_ranges_m_.size() / num_beams_;
+  std::vector<float> beam(scans);
+  for (std::size_t j = 0; j < num_beams_ && scans > 0; ++j) {
+    for (std::size_t s = 0; s < scans; ++s) beam[s] = learning_ranges_m_[s * num_beams_ + j];
+    // The upper median: with an even count it leans towards the far surface.
+    auto mid = beam.begin() + static_cast<std::ptrdiff_t>(scans / 2);
+    std::nth_element(beam.begin(), mid, beam.end());
+    background_range_m_[j] = *mid;
+  }
+  learning_ranges_m_.clear();
+  learning_ranges_m_.shrink_to_fit();
+}
+
+}  // namespace footfall

@@ -1,0 +1,97 @@
+#include "trackers/sdat/association.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "trackers/sdat/max_weight_clique.h"
+
+namespace footfall {
+
+std::vector<Link> ConsecutiveLinkCandidates(
+    const std::vector<const Tracklet*>& ending,
+    const std::vector<std::optional<Eigen::Vector2d>>& before,
+    const std::vector<const Tracklet*>& starting, const SdatEnergy& energy) {
+  const SdatConfig& c = energy.config();
+  std::vector<Link> links;
+  for (std::size_t i = 0; i < ending.size(); ++i) {
+    const Tracklet& a = *ending[i];
+    const double a_data =
+        energy.DataTerm(a.inliers, a.begin_W, a.end_W, a.t_begin_s, a.t_end_s);
+    for (std::size_t k = 0; k < starting.size(); ++k) {
+      const Tracklet& b = *starting[k];
+      if ((a.end_W - b.begin_W).norm() > c.max_link_distance_m) continue;
+      const Eigen::Vector2d merged = 0.5 * (a.end_W + b.begin_W);
+      if (!energy.SpeedAllowed(a.begin_W, merged, a.t_end_s - a.t_begin_s) ||
+          !energy.SpeedAllowed(merged, b.end_W, b.t_end_s - b.t_begin_s)) {
+        continue;
+      }
+      double de = -c.lambda_traj;
+      de += energy.DataTerm(a.inliers, a.begin_W, merged, a.t_begin_s, a.t_end_s) - a_data;
+      de += energy.DataTerm(b.inliers, merged, b.end_W, b.t_begin_s, b.t_end_s) -
+            energy.DataTerm(b.inliers, b.begin_W, b.end_W, b.t_begin_s, b.t_end_s);
+      de += energy.SmoothnessTerm(a.begin_W, merged, b.end_W);
+      if (before[i]) {
+        de += energy.SmoothnessTerm(*before[i], a.begin_W, merged) -
+              energy.SmoothnessTerm(*before[i], a.begin_W, a.end_W);
+      }
+      if (de < 0.0) {
+        links.push_back({.from = static_cast<int>(i), .to = static_cast<int>(k), .delta_energy = de});
+      }
+    }
+  }
+  return links;
+}
+
+std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& ends,
+                                    const std::vector<const SdatTrajectory*>& starts,
+                                    const SdatEnergy& energy) {
+  const SdatConfig& c = energy.config();
+  std::vector<Link> links;
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    const SdatTrajectory& x = *ends[i];
+    const std::size_t n = x.t_s.size();
+    const Eigen::Vector2d v_in = (x.p_W[n - 1] - x.p_W[n - 2]) / (x.t_s[n - 1] - x.t_s[n - 2]);
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      const SdatTrajectory& y = *starts[k];
+      const int gap_windows = y.first_window - x.last_window - 1;
+      if (gap_windows < 1 || gap_windows > c.max_gap_windows) continue;
+      const double gap_s = y.t_s[0] - x.t_s[n - 1];
+      if (gap_s <= 0.0 || !energy.SpeedAllowed(x.p_W[n - 1], y.p_W[0], gap_s)) continue;
+      const Eigen::Vector2d v_gap = (y.p_W[0] - x.p_W[n - 1]) / gap_s;
+      const Eigen::Vector2d v_out = (y.p_W[1] - y.p_W[0]) / (y.t_s[1] - y.t_s[0]);
+      const double de = -c.lambda_traj + energy.DensityTerm(gap_s) +
+                        c.lambda_rigid_per_m * c.window_s *
+                            ((v_gap - v_in).norm() + (v_out - v_gap).norm());
+      if (de < 0.0) {
+        links.push_back({.from = static_cast<int>(i), .to = static_cast<int>(k), .delta_energy = de});
+      }
+    }
+  }
+  return links;
+}
+
+std::vector<Link> SelectLinks(const std::vector<Link>& candidates) {
+  std::vector<int> weights;
+  weights.reserve(candidates.size());
+  for (const Link& l : candidates) {
+    // Clamped so that the sum over any clique stays far inside an int.
+    const double w = std::clamp(-l.delta_energy * kWeightPerEnergy, 1.0, 1e6);
+    weights.push_back(static_cast<int>(std::lround(w)));
+  }
+  std::vector<std::pair<int, int>> edges;
+  for (std::size_t u = 0; u < candidates.size(); ++u) {
+    for (std::size_t v = u + 1; v < candidates.size(); ++v) {
+      if (candidates[u].from != candidates[v].from && candidates[u].to != candidates[v].to) {
+        edges.emplace_back(static_cast<int>(u), static_cast<int>(v));
+      }
+    }
+  }
+  std::vector<Link> chosen;
+  for (int v : MaxWeightClique(weights, edges)) chosen.push_back(candidates[v]);
+  std::sort(chosen.begin(), chosen.end(), [](const Link& a, const Link& b) {
+    return a.from != b.from ? a.from < b.from : a.to < b.to;
+  });
+  return chosen;
+}
+
+}  // namespace footfall

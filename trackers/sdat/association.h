@@ -1,0 +1,55 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "trackers/sdat/energy.h"
+#include "trackers/sdat/trajectory.h"
+
+namespace footfall {
+
+/// A candidate connection of `from` (a tracklet or trajectory that ends) to
+/// `to` (one that starts later) and the energy change of Eq. 6 it brings.
+struct Link {
+  int from{0};
+  int to{0};
+  double delta_energy{0.0};
+};
+
+/// Tracklet association between consecutive windows (Xiao et al. 2016, Sec.
+/// 3.3.2). For every tracklet a of window c (`ending`) and k of window c+1
+/// (`starting`) whose endpoints x_b = a.end_W and x_k = k.begin_W lie within
+/// max_link_distance_m, the endpoints are merged at x_bk = (x_b + x_k) / 2 and
+/// the change of Eq. 6 is computed: the data terms of both tracklets' own
+/// inliers against the moved segments, minus lambda_traj (one trajectory
+/// fewer), plus the smoothness term at x_bk and its change at a's start (when
+/// a's trajectory has a control point before it, `before[i]`). Only links
+/// with dE < 0 and both moved segments within max_speed_mps are returned.
+std::vector<Link> ConsecutiveLinkCandidates(const std::vector<const Tracklet*>& ending,
+                                            const std::vector<std::optional<Eigen::Vector2d>>& before,
+                                            const std::vector<const Tracklet*>& starting,
+                                            const SdatEnergy& energy);
+
+/// The semi-global pass (Sec. 3.3.2): a trajectory that ended (`ends`) and one
+/// that started at least one empty window later (`starts`, gap up to
+/// max_gap_windows) are joined by a straight piece across the gap. Its change
+/// of Eq. 6: minus lambda_traj, plus the density term of the gap (lambda_track
+/// per second without points), plus the smoothness terms at both junctions
+/// (lambda_rigid times window_s times the change of velocity, which is the
+/// paper's ||P_c-1 P_c - P_c P_c+1|| for equal spacing). Links faster than
+/// max_speed_mps are not candidates; only dE < 0 is returned.
+/// @pre each trajectory has at least two control points.
+std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& ends,
+                                    const std::vector<const SdatTrajectory*>& starts,
+                                    const SdatEnergy& energy);
+
+/// The best compatible set of links: a maximum-weight clique (Cliquer) of the
+/// graph with one vertex per candidate, weighted by its energy reduction, and
+/// an edge between two candidates that share neither `from` nor `to` (so no
+/// track splits or merges). Weights are -dE in units of 1/kWeightPerEnergy E_m,
+/// rounded, in [1, 1e6]. Returns the chosen links sorted by (from, to).
+std::vector<Link> SelectLinks(const std::vector<Link>& candidates);
+
+inline constexpr double kWeightPerEnergy = 100.0;
+
+}  // namespace footfall

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <vector>
+
+#include "metrics/point_labels.h"
+#include "trackers/sdat/labelled_sweep.h"
+
+namespace footfall {
+
+/// The detector's labels as point-level scoring input (metrics/point_labels.h,
+/// the paper's Table 1): one PointLabel per return with has_return and a
+/// ground-truth label (kUnknown returns of a real capture are skipped), truth
+/// from IsMovingTruth. Header-only on purpose: the `trackers` library never
+/// links metrics; only programs that already do (the track command, scenario
+/// tests) include this.
+inline std::vector<PointLabel> ToPointLabels(const std::vector<LabelledSweep>& sweeps) {
+  std::vector<PointLabel> labels;
+  for (const LabelledSweep& s : sweeps) {
+    for (std::size_t i = 0; i < s.sweep.returns.size(); ++i) {
+      const LaserReturn& r = s.sweep.returns[i];
+      if (!r.has_return || r.label.kind == HitKind::kUnknown) continue;
+      labels.push_back({.moving_true = IsMovingTruth(r.label), .moving_predicted = s.moving[i]});
+    }
+  }
+  return labels;
+}
+
+}  // namespace footfall

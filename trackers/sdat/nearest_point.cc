@@ -1,0 +1,187 @@
+#include "trackers/sdat/nearest_point.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <nanoflann.hpp>
+
+namespace footfall {
+
+// The returns of one sweep that the detector considers, as nanoflann's dataset.
+struct NearestPointDetector::Indexed {
+  struct Cloud {
+    std::vector<Eigen::Vector3d> p_W;
+    std::vector<double> t_s;
+    std::size_t kdtree_get_point_count() const { return p_W.size(); }
+    double kdtree_get_pt(std::size_t i, std::size_t dim) const { return p_W[i][dim]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
+  };
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>,
+                                                   Cloud, 3, std::uint32_t>;
+
+  LaserSweep sweep;
+  std::vector<std::int32_t> point_of_return;  // -1: not considered
+  Cloud cloud;
+  std::unique_ptr<Tree> tree;
+  // The point of each (laser, azimuth cell), -1 where none: the range image
+  // of a static sensor, for the shortcut in Label().
+  std::vector<std::int32_t> image;
+  int num_cells{0};
+
+  static int Cell(double azimuth_deg) {
+    const int cell = static_cast<int>(std::floor(azimuth_deg / kImageCellDeg));
+    return std::clamp(cell, 0, kImageCells - 1);
+  }
+  std::int32_t PointAt(int beam, int cell) const {
+    if (beam < 0 || cell < 0 || cell >= kImageCells) return -1;
+    const std::size_t i = static_cast<std::size_t>(beam) * kImageCells + cell;
+    return i < image.size() ? image[i] : -1;
+  }
+  // Azimuth cells of the range image: finer than any Velodyne's column spacing
+  // (0.08 degrees at 5 Hz), so that a cell holds one firing per sweep.
+  static constexpr double kImageCellDeg = 0.05;
+  static constexpr int kImageCells = 7200;
+};
+
+namespace {
+
+// nanoflann result set that only counts neighbours whose time gap to the query
+// lies in the window of Eq. 1 and stops the search once `needed` are found.
+class WindowCounter {
+ public:
+  WindowCounter(double radius2, const std::vector<double>& t_s, double t_query, double gap_min_s,
+                double gap_max_s, int needed)
+      : radius2_(radius2), t_s_(t_s), t_query_(t_query), gap_min_s_(gap_min_s),
+        gap_max_s_(gap_max_s), needed_(needed) {}
+  std::size_t size() const { return static_cast<std::size_t>(count_); }
+  bool full() const { return true; }
+  bool addPoint(double distance2, std::uint32_t index) {
+    if (distance2 < radius2_) {
+      const double gap = std::abs(t_s_[index] - t_query_);
+      if (gap > gap_min_s_ && gap < gap_max_s_) ++count_;
+    }
+    return count_ < needed_;
+  }
+  double worstDist() const { return radius2_; }
+  int count() const { return count_; }
+
+ private:
+  double radius2_;
+  const std::vector<double>& t_s_;
+  double t_query_, gap_min_s_, gap_max_s_;
+  int needed_;
+  int count_{0};
+};
+
+}  // namespace
+
+NearestPointDetector::NearestPointDetector(const NearestPointConfig& config, double max_range_m)
+    : config_(config), max_range_m_(max_range_m) {}
+
+NearestPointDetector::~NearestPointDetector() = default;
+
+std::vector<LabelledSweep> NearestPointDetector::Add(LaserSweep sweep) {
+  auto indexed = std::make_unique<Indexed>();
+  indexed->point_of_return.assign(sweep.returns.size(), -1);
+  for (std::size_t i = 0; i < sweep.returns.size(); ++i) {
+    const LaserReturn& r = sweep.returns[i];
+    if (!r.has_return || r.range_m > max_range_m_) continue;
+    const auto p = static_cast<std::int32_t>(indexed->cloud.p_W.size());
+    indexed->point_of_return[i] = p;
+    if (r.beam >= 0) {
+      const std::size_t cell =
+          static_cast<std::size_t>(r.beam) * Indexed::kImageCells + Indexed::Cell(r.azimuth_deg);
+      if (cell >= indexed->image.size()) indexed->image.resize(cell + 1, -1);
+      indexed->image[cell] = p;
+    }
+    indexed->cloud.p_W.push_back(r.p_W);
+    indexed->cloud.t_s.push_back(r.t_s);
+  }
+  indexed->sweep = std::move(sweep);
+  indexed->tree = std::make_unique<Indexed::Tree>(3, indexed->cloud,
+                                                  nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  sweeps_.push_back(std::move(indexed));
+  return Emit(false);
+}
+
+std::vector<LabelledSweep> NearestPointDetector::Flush() { return Emit(true); }
+
+std::vector<LabelledSweep> NearestPointDetector::Emit(bool all) {
+  std::vector<LabelledSweep> out;
+  const double newest_s = sweeps_.empty() ? 0.0 : sweeps_.back()->sweep.t_start_s;
+  while (next_ < sweeps_.size() &&
+         (all || newest_s >= sweeps_[next_]->sweep.t_end_s + config_.window_end_s())) {
+    out.push_back(Label(next_));
+    ++next_;
+  }
+  // A labelled sweep is kept while it can still be a neighbour of an
+  // unlabelled one (or of the next to arrive): until it ended a whole window
+  // before that one starts.
+  while (next_ > 0) {
+    const double horizon_s =
+        next_ < sweeps_.size() ? sweeps_[next_]->sweep.t_start_s : sweeps_.back()->sweep.t_end_s;
+    if (sweeps_.front()->sweep.t_end_s + config_.window_end_s() >= horizon_s) break;
+    sweeps_.pop_front();
+    --next_;
+  }
+  return out;
+}
+
+LabelledSweep NearestPointDetector::Label(std::size_t k) const {
+  const Indexed& target = *sweeps_[k];
+  const double gap_min_s = config_.window_begin_s(), gap_max_s = config_.window_end_s();
+  // Only sweeps that can hold a firing in the window of some return of the target.
+  std::vector<const Indexed*> others;
+  for (const auto& s : sweeps_) {
+    if (s.get() == &target) continue;
+    const bool after = s->sweep.t_start_s < target.sweep.t_end_s + gap_max_s &&
+                       s->sweep.t_end_s > target.sweep.t_start_s + gap_min_s;
+    const bool before = s->sweep.t_end_s > target.sweep.t_start_s - gap_max_s &&
+                        s->sweep.t_start_s < target.sweep.t_end_s - gap_min_s;
+    if (after || before) others.push_back(s.get());
+  }
+  const double radius2 = config_.neighbour_radius_m * config_.neighbour_radius_m;
+  LabelledSweep out;
+  out.moving.assign(target.sweep.returns.size(), false);
+  for (std::size_t i = 0; i < target.sweep.returns.size(); ++i) {
+    const std::int32_t p = target.point_of_return[i];
+    if (p < 0) continue;
+    const Eigen::Vector3d& q = target.cloud.p_W[p];
+    const double t_s = target.cloud.t_s[p];
+    // Shortcut, same result: the returns of the same laser within two azimuth
+    // cells (0.1 degrees, as each sweep's columns start at another phase) of
+    // each other sweep are searched first (for a static sensor they are where
+    // the same surface is, so nearly every static return is settled here);
+    // only when they are too few does the k-d tree count every neighbour.
+    const LaserReturn& r = target.sweep.returns[i];
+    const int cell = Indexed::Cell(r.azimuth_deg);
+    int found = 0;
+    for (const Indexed* s : others) {
+      for (int dc = -2; dc <= 2 && found < config_.static_min_neighbours; ++dc) {
+        const std::int32_t n = s->PointAt(r.beam, cell + dc);
+        if (n < 0) continue;
+        const double gap = std::abs(s->cloud.t_s[n] - t_s);
+        found += gap > gap_min_s && gap < gap_max_s && (s->cloud.p_W[n] - q).squaredNorm() < radius2;
+      }
+      if (found >= config_.static_min_neighbours) break;
+    }
+    if (found >= config_.static_min_neighbours) continue;  // static
+    found = 0;
+    for (const Indexed* s : others) {
+      WindowCounter counter(radius2, s->cloud.t_s, t_s, gap_min_s, gap_max_s,
+                            config_.static_min_neighbours - found);
+      s->tree->findNeighbors(counter, q.data(), nanoflann::SearchParams());
+      found += counter.count();
+      if (found >= config_.static_min_neighbours) break;
+    }
+    out.moving[i] = found < config_.static_min_neighbours;
+  }
+  out.sweep = target.sweep;
+  return out;
+}
+
+}  // namespace footfall

@@ -1,0 +1,207 @@
+#include "trackers/sdat/ransac.h"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+
+namespace footfall {
+namespace {
+
+// A uniform grid over (x, y) of the window's points; cells of r_out, so that the
+// points near a segment are found from the cells its r_out-wide band touches.
+class PointGrid {
+ public:
+  PointGrid(const std::vector<SpaceTimePoint>& points, double cell_m) : cell_m_(cell_m) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      cells_[Key(Cell(points[i].p_W.x()), Cell(points[i].p_W.y()))].push_back(
+          static_cast<int>(i));
+    }
+  }
+  // Calls f(index) for every point in the cells meeting the box [lo, hi].
+  template <class F>
+  void ForEachIn(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, F f) const {
+    for (std::int64_t ix = Cell(lo.x()); ix <= Cell(hi.x()); ++ix) {
+      for (std::int64_t iy = Cell(lo.y()); iy <= Cell(hi.y()); ++iy) {
+        const auto it = cells_.find(Key(ix, iy));
+        if (it == cells_.end()) continue;
+        for (int i : it->second) f(i);
+      }
+    }
+  }
+
+ private:
+  std::int64_t Cell(double v) const { return static_cast<std::int64_t>(std::floor(v / cell_m_)); }
+  static std::uint64_t Key(std::int64_t ix, std::int64_t iy) {
+    return (static_cast<std::uint64_t>(ix) << 32) ^ static_cast<std::uint32_t>(iy);
+  }
+  double cell_m_;
+  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
+};
+
+constexpr double kRefitTolerance = 0.05;
+
+struct Segment {
+  Eigen::Vector2d begin_W{0.0, 0.0};
+  Eigen::Vector2d end_W{0.0, 0.0};
+  double delta_energy{std::numeric_limits<double>::infinity()};
+};
+
+class Extractor {
+ public:
+  Extractor(const ControlWindow& window, const SdatEnergy& energy)
+      : w_(window),
+        e_(energy),
+        c_(energy.config()),
+        grid_(window.points, energy.config().r_out_m),
+        last_sweep_grid_(LastSweep(window), energy.config().r_out_m),
+        alive_(window.points.size(), true) {}
+
+  // The points of the window's last sweep (seed x_b candidates), indexed like
+  // window.points: the others are moved far away, out of every query box.
+  static std::vector<SpaceTimePoint> LastSweep(const ControlWindow& w) {
+    std::vector<SpaceTimePoint> points = w.points;
+    for (SpaceTimePoint& p : points) {
+      if (p.t_s < w.t_end_s - w.scan_period_s) p.p_W = Eigen::Vector2d(1e12, 1e12);
+    }
+    return points;
+  }
+
+  Eigen::Vector2d At(const Segment& s, double t_s) const {
+    const double u = (t_s - w_.t_begin_s) / (w_.t_end_s - w_.t_begin_s);
+    return s.begin_W + u * (s.end_W - s.begin_W);
+  }
+
+  // Calls f(index, distance) for the alive points within r_out of the segment.
+  template <class F>
+  void ForEachNear(const Segment& s, F f) const {
+    const Eigen::Vector2d pad(c_.r_out_m, c_.r_out_m);
+    grid_.ForEachIn(s.begin_W.cwiseMin(s.end_W) - pad, s.begin_W.cwiseMax(s.end_W) + pad,
+                    [&](int i) {
+                      if (!alive_[i]) return;
+                      const double d = (w_.points[i].p_W - At(s, w_.points[i].t_s)).norm();
+                      if (d <= c_.r_out_m) f(i, d);
+                    });
+  }
+
+  // Eq. 7; infinite for a segment faster than a pedestrian.
+  double Score(const Segment& s) const {
+    if (!e_.SpeedAllowed(s.begin_W, s.end_W, w_.t_end_s - w_.t_begin_s)) {
+      return std::numeric_limits<double>::infinity();
+    }
+    double sum = e_.DensityTerm(w_.t_end_s - w_.t_begin_s);
+    ForEachNear(s, [&](int, double d) { sum += e_.PointEnergy(d) - c_.max_point_energy; });
+    return sum;
+  }
+
+  // Least-squares line x(t) through the inliers, as a segment over the window.
+  bool Refit(const Segment& s, Segment* out) const {
+    double n = 0, st = 0, stt = 0;
+    Eigen::Vector2d sp(0, 0), stp(0, 0);
+    const double tm = 0.5 * (w_.t_begin_s + w_.t_end_s);
+    ForEachNear(s, [&](int i, double) {
+      const double t = w_.points[i].t_s - tm;
+      n += 1;
+      st += t;
+      stt += t * t;
+      sp += w_.points[i].p_W;
+      stp += t * w_.points[i].p_W;
+    });
+    const double det = n * stt - st * st;
+    if (n < 2 || det <= 1e-12) return false;
+    const Eigen::Vector2d velocity = (n * stp - st * sp) / det;
+    const Eigen::Vector2d mid = (sp - velocity * st) / n;
+    const double half = 0.5 * (w_.t_end_s - w_.t_begin_s);
+    out->begin_W = mid - half * velocity;
+    out->end_W = mid + half * velocity;
+    out->delta_energy = Score(*out);
+    return true;
+  }
+
+  std::vector<Tracklet> Run(std::mt19937_64& rng) {
+    std::vector<Tracklet> found;
+    const double first_end_s = w_.t_begin_s + w_.scan_period_s;
+    const double last_begin_s = w_.t_end_s - w_.scan_period_s;
+    std::vector<int> seeds_a;
+    for (std::size_t i = 0; i < w_.points.size(); ++i) {
+      if (w_.points[i].t_s < first_end_s) seeds_a.push_back(static_cast<int>(i));
+    }
+    const double reach_m = c_.max_speed_mps * (w_.t_end_s - w_.t_begin_s);
+    std::vector<int> seeds_b;
+    while (static_cast<int>(found.size()) < c_.ransac_max_tracklets) {
+      std::erase_if(seeds_a, [&](int i) { return !alive_[i]; });
+      if (seeds_a.empty()) break;
+      Segment best;
+      for (int sample = 0; sample < c_.ransac_samples; ++sample) {
+        const SpaceTimePoint& a = w_.points[seeds_a[std::uniform_int_distribution<std::size_t>(
+            0, seeds_a.size() - 1)(rng)]];
+        seeds_b.clear();
+        const Eigen::Vector2d pad(reach_m, reach_m);
+        last_sweep_grid_.ForEachIn(a.p_W - pad, a.p_W + pad, [&](int i) {
+          const SpaceTimePoint& b = w_.points[i];
+          if (alive_[i] && b.t_s >= last_begin_s && b.t_s > a.t_s &&
+              e_.SpeedAllowed(a.p_W, b.p_W, b.t_s - a.t_s)) {
+            seeds_b.push_back(i);
+          }
+        });
+        if (seeds_b.empty()) continue;
+        const SpaceTimePoint& b = w_.points[seeds_b[std::uniform_int_distribution<std::size_t>(
+            0, seeds_b.size() - 1)(rng)]];
+        // Extrapolate the segment through the seeds to the window's ends.
+        const Eigen::Vector2d velocity = (b.p_W - a.p_W) / (b.t_s - a.t_s);
+        Segment s{.begin_W = a.p_W + (w_.t_begin_s - a.t_s) * velocity,
+                  .end_W = a.p_W + (w_.t_end_s - a.t_s) * velocity};
+        s.delta_energy = Score(s);
+        if (s.delta_energy < best.delta_energy) best = s;
+      }
+      for (int k = 0; k < c_.refine_iterations && std::isfinite(best.delta_energy); ++k) {
+        Segment refit;
+        // Eq. 5 is flat within r_in, so a line through the body's centre often
+        // scores the same as one through its edge: keep the refit unless it
+        // costs more than kRefitTolerance of the energy gained.
+        if (!Refit(best, &refit) ||
+            refit.delta_energy > best.delta_energy + kRefitTolerance * std::abs(best.delta_energy)) {
+          break;
+        }
+        best = refit;
+      }
+      if (!(best.delta_energy < 0.0)) break;
+      Tracklet t{.window = w_.index,
+                 .t_begin_s = w_.t_begin_s,
+                 .t_end_s = w_.t_end_s,
+                 .begin_W = best.begin_W,
+                 .end_W = best.end_W,
+                 .delta_energy = best.delta_energy,
+                 .inliers = {},
+                 .num_inliers = 0,
+                 .track_id = 0};
+      std::vector<int> taken;
+      ForEachNear(best, [&](int i, double) { taken.push_back(i); });
+      for (int i : taken) {
+        t.inliers.push_back(w_.points[i]);
+        alive_[i] = false;
+      }
+      t.num_inliers = static_cast<int>(t.inliers.size());
+      found.push_back(std::move(t));
+    }
+    return found;
+  }
+
+ private:
+  const ControlWindow& w_;
+  const SdatEnergy& e_;
+  const SdatConfig& c_;
+  PointGrid grid_;
+  PointGrid last_sweep_grid_;
+  std::vector<bool> alive_;
+};
+
+}  // namespace
+
+std::vector<Tracklet> ExtractTracklets(const ControlWindow& window, const SdatEnergy& energy,
+                                       std::mt19937_64& rng) {
+  if (window.points.empty()) return {};
+  return Extractor(window, energy).Run(rng);
+}
+
+}  // namespace footfall

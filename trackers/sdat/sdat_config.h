@@ -1,0 +1,149 @@
+#pragma once
+
+#include <string>
+
+#include "base/archive.h"
+
+namespace footfall {
+
+/// Nearest-point moving-point detection (Xiao et al. 2016, Sec. 3.1, Eq. 1): a
+/// return at time t is static when the scene, scanned again a little later or
+/// earlier, still has surface within `neighbour_radius_m` of it. Only sweeps in
+/// the temporal window
+///
+///     sz / sp < |T - t| < sz / sp + dt                                  (Eq. 1)
+///
+/// are compared: a walking pedestrian (size sz, speed sp) has left its own
+/// volume after sz / sp, and the space is still assumed empty until dt later.
+struct NearestPointConfig {
+  /// sz: planimetric diameter of a pedestrian (paper: 0.5 m). @pre > 0
+  double pedestrian_size_m{0.5};
+  /// sp: average walking speed (paper: 1.5 m/s). @pre > 0
+  double pedestrian_speed_mps{1.5};
+  /// dt of Eq. 1: minimal time gap between two objects occupying the same space
+  /// (paper: "e.g. 0.5 s"). @pre > 0
+  double min_gap_s{0.5};
+  /// Radius of the neighbour search, 3D (chosen: the paper says "a proper
+  /// distance threshold"; 0.2 m covers range noise and the azimuth spacing of
+  /// consecutive sweeps out to about 30 m, and is well below the 0.5 m a
+  /// pedestrian moves in sz / sp). @pre > 0
+  double neighbour_radius_m{0.2};
+  /// A return with at least this many neighbours in the window is static
+  /// (chosen: 2, so that one stray return, e.g. another person passing the same
+  /// spot, does not make a moving point static). @pre >= 1
+  int static_min_neighbours{2};
+
+  double window_begin_s() const { return pedestrian_size_m / pedestrian_speed_mps; }
+  double window_end_s() const { return window_begin_s() + min_gap_s; }
+  void Serialize(Archive& a);
+};
+
+/// Max-Distance moving-point detection (Sec. 3.1): per laser and azimuth bin the
+/// furthest range seen is the static scene (the map D_max); a return clearly in
+/// front of it is on a moving object.
+struct MaxDistanceConfig {
+  /// Width of an azimuth bin of D_max (chosen: 0.25 degrees, about the
+  /// paper's 0.23-degree horizontal resolution, so that a bin holds about one
+  /// firing per sweep). @pre in (0, 10]
+  double azimuth_bin_deg{0.25};
+  /// A return is moving when its range is below D_max minus this margin
+  /// (chosen: covers 2 cm range noise and the range change of an oblique
+  /// surface across one bin). @pre >= 0
+  double range_margin_m{0.3};
+  /// D_max is the maximum over every sweep seen so far plus this much
+  /// look-ahead (the paper takes it "over a certain period"; a streaming
+  /// tracker cannot wait for the end, so a sweep is labelled once the map has
+  /// seen this much of its future). @pre >= 0
+  double lookahead_s{2.0};
+
+  void Serialize(Archive& a);
+};
+
+/// Every parameter of SDAT (Xiao, Vallet, Schindler and Paparoditis,
+/// "Simultaneous detection and tracking of pedestrian from panoramic laser
+/// scanning data", ISPRS Annals 2016; seeds/xiao2016_sdat_panoramic_laser).
+/// docs/sdat.md gives each one's source: the paper's value or our choice and
+/// why. Energies are in units of E_m (one outlier point), as in Eq. 6.
+struct SdatConfig {
+  /// Which Sec. 3.1 detector feeds the tracker: "nearest_point" (the paper's
+  /// evaluation, Sec. 4.2) or "max_distance".
+  std::string detector{"nearest_point"};
+  NearestPointConfig nearest_point;
+  MaxDistanceConfig max_distance;
+  /// Returns further than this from the sensor are dropped before detection
+  /// (Sec. 5: far points are sparse and "can be discarded"; "better within
+  /// 20 m"; chosen 30 m). @pre > 0
+  double max_range_m{30.0};
+
+  /// dt: length of a control window [t_c, t_c+1] (paper: "e.g. 0.5 s"). @pre in [0.1, 5]
+  double window_s{0.5};
+  /// r_in of Eq. 5: a point this close to the trajectory costs nothing
+  /// (chosen 0.25 m: the half-width of a person's torso and arms around the
+  /// centre of the points the scanner sees). @pre > 0
+  double r_in_m{0.25};
+  /// r_out of Eq. 5: beyond it a point is an outlier (chosen 0.5 m: a leg
+  /// swings up to about 0.4 m from the centre, and two people passing 0.8 m
+  /// apart must not both fall inside one disc, or a segment from one to the
+  /// other explains more points than either: measured on the crossing test of
+  /// sdat_tracker_test.cc, where 0.6 m made tracks swap). @pre > r_in_m
+  double r_out_m{0.5};
+  /// E_m of Eq. 5: energy of an outlier point; 1 fixes the unit of the others. @pre > 0
+  double max_point_energy{1.0};
+  /// lambda_track of Eq. 4 (1/s, per E_m): the minimum inlier rate to track an
+  /// object (chosen 60/s, i.e. 30 inliers in a 0.5 s window: far below the
+  /// hundreds of returns per second of a person within 20 m of an HDL-64E or
+  /// HDL-32E, above the sparse false detections on fences and foliage). It is
+  /// also the cost per second of a gap that a semi-global link bridges. @pre >= 0
+  double lambda_track_per_s{60.0};
+  /// lambda_traj of Eq. 4: cost of one more trajectory (chosen 150). It is what
+  /// a link saves, so it sets how long a gap is worth bridging (150 / 60 = 2.5
+  /// s less the smoothness cost) and how many inliers a trajectory needs to be
+  /// kept at all ("discard trajectories associated with few points"). @pre >= 0
+  double lambda_traj{150.0};
+  /// lambda_rigid of Eq. 4 (per metre of ||P_c-1 P_c - P_c P_c+1||): cost of
+  /// a change of velocity between windows (chosen 150/m: a 1 m kink, as when
+  /// two crossing people swap, cancels lambda_traj; a walker's 5-10 cm cost
+  /// 8-15). @pre >= 0
+  double lambda_rigid_per_m{150.0};
+  /// A tracklet faster than this has infinite energy: the pedestrian motion
+  /// model (our addition; the paper only bounds the link distance). It is what
+  /// keeps a car from being explained as one pedestrian-sized disc moving with
+  /// it. @pre > 0
+  double max_speed_mps{3.0};
+  /// Random seed pairs tried per RANSAC extraction (chosen 200). @pre >= 1
+  int ransac_samples{200};
+  /// Most tracklets extracted per window (chosen 100, far above the people
+  /// within 30 m of one scanner in the paper's scenes). A bound on the work of
+  /// a window flooded with false detections (Max-Distance on a capture whose
+  /// map is not yet complete): each extraction scores ransac_samples segments
+  /// against the points near them. @pre >= 1
+  int ransac_max_tracklets{100};
+  /// Least-squares refits of the best tracklet on its inliers (d <= r_out_m) before it
+  /// is accepted, kept unless they raise the energy by more than 5% (our
+  /// addition: seed points lie on the body's surface, and Eq. 5 is flat within
+  /// r_in, so the refit is what moves the line to the centre of the body's
+  /// points). @pre >= 0 @pre >= 0
+  int refine_iterations{3};
+  /// Tracklets of consecutive windows are connection candidates when their
+  /// endpoints are this close (Sec. 3.3.2: "far-away endpoints can be
+  /// pre-filtered"; chosen 1 m). @pre > 0
+  double max_link_distance_m{1.0};
+  /// Semi-global pass: a track end may be linked to a track start up to this
+  /// many empty windows later (Sec. 3.3.2: "a few"; chosen 4 = 2 s). @pre >= 0
+  int max_gap_windows{4};
+  /// Tracks shorter than this are dropped at the end (our addition, like the
+  /// model-selection term it removes single-window pieces: a tracklet inside a
+  /// passing car, a person glimpsed once). @pre >= 0
+  double min_track_duration_s{1.0};
+  /// Tracks whose first and last control points are closer than this are
+  /// dropped at the end (Sec. 4.1: false detections on fences and trees "can
+  /// be filtered out as they do not move over time"; chosen 0.5 m). With the
+  /// Nearest-point detector a person standing still yields no moving points
+  /// anyway; with Max-Distance this is what removes the fences, and a person
+  /// who stands still all the time with them. @pre >= 0
+  double min_track_displacement_m{0.5};
+
+  void Serialize(Archive& a);
+};
+
+}  // namespace footfall

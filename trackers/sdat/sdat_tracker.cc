@@ -1,0 +1,253 @@
+#include "trackers/sdat/sdat_tracker.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <optional>
+#include <string>
+
+#include "base/check.h"
+#include "base/random.h"
+#include "trackers/sdat/association.h"
+#include "trackers/sdat/max_distance.h"
+#include "trackers/sdat/nearest_point.h"
+#include "trackers/sdat/ransac.h"
+
+namespace footfall {
+namespace {
+
+// Adds the seconds since construction to `total` when it goes out of scope.
+class StageTimer {
+ public:
+  explicit StageTimer(double* total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~StageTimer() {
+    *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  StageTimer(const StageTimer&) = delete;
+  StageTimer& operator=(const StageTimer&) = delete;
+
+ private:
+  double* total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+SdatTracker::SdatTracker(const SdatConfig& config, std::uint64_t seed,
+                         LabelledSweepObserver observer)
+    : config_(config), energy_(config), seed_(seed), observer_(std::move(observer)) {
+  if (config_.detector == "max_distance") {
+    max_distance_ = std::make_unique<MaxDistanceDetector>(config_.max_distance, config_.max_range_m);
+  } else {
+    FOOTFALL_CHECK(config_.detector == "nearest_point");
+    nearest_point_ =
+        std::make_unique<NearestPointDetector>(config_.nearest_point, config_.max_range_m);
+  }
+}
+
+SdatTracker::~SdatTracker() = default;
+
+void SdatTracker::AddSweep(const LaserSweep& sweep) {
+  if (!started_) {
+    started_ = true;
+    t_origin_s_ = sweep.t_start_s;
+  }
+  scan_period_s_ = std::max(scan_period_s_, sweep.t_end_s - sweep.t_start_s);
+  ++stats_.sweeps;
+  for (const LaserReturn& r : sweep.returns) stats_.returns += r.has_return;
+  std::vector<LabelledSweep> labelled;
+  {
+    StageTimer timer(&stats_.detection_s);
+    labelled = nearest_point_ ? nearest_point_->Add(sweep) : max_distance_->Add(sweep);
+  }
+  for (const LabelledSweep& l : labelled) OnLabelled(l);
+}
+
+void SdatTracker::OnLabelled(const LabelledSweep& labelled) {
+  if (observer_) observer_(labelled);
+  const LaserSweep& sweep = labelled.sweep;
+  for (std::size_t i = 0; i < sweep.returns.size(); ++i) {
+    if (!labelled.moving[i]) continue;
+    const LaserReturn& r = sweep.returns[i];
+    const int c = static_cast<int>(std::floor((r.t_s - t_origin_s_) / config_.window_s));
+    // A window already processed gets no more points (cannot happen for sweeps
+    // in time order; a point just before the origin is not in any window).
+    if (c < next_window_) continue;
+    points_[c].push_back({.p_W = r.p_W.head<2>(), .t_s = r.t_s});
+    ++stats_.moving_points;
+  }
+  // Later sweeps fire after this one ended: every window that ends by then is complete.
+  while (t_origin_s_ + (next_window_ + 1) * config_.window_s <= sweep.t_end_s) {
+    ProcessWindow(next_window_++);
+  }
+}
+
+void SdatTracker::ProcessWindow(int c) {
+  ControlWindow window{.index = c,
+                       .t_begin_s = t_origin_s_ + c * config_.window_s,
+                       .t_end_s = t_origin_s_ + (c + 1) * config_.window_s,
+                       .scan_period_s = scan_period_s_,
+                       .points = {}};
+  if (auto it = points_.find(c); it != points_.end()) {
+    window.points = std::move(it->second);
+    points_.erase(it);
+  }
+  ++stats_.windows;
+  std::vector<Tracklet> found;
+  {
+    StageTimer timer(&stats_.ransac_s);
+    std::mt19937_64 rng = DeriveRng(seed_, "sdat/ransac/" + std::to_string(c));
+    found = ExtractTracklets(window, energy_, rng);
+  }
+  stats_.tracklets += static_cast<std::int64_t>(found.size());
+  std::vector<int> current;
+  for (Tracklet& t : found) {
+    const int index = static_cast<int>(tracklets_.size());
+    SdatTrajectory trajectory{.t_s = {t.t_begin_s, t.t_end_s},
+                          .p_W = {t.begin_W, t.end_W},
+                          .tracklets = {index},
+                          .first_window = c,
+                          .last_window = c,
+                          .energy = t.delta_energy + config_.lambda_traj};
+    open_.emplace(index, std::move(trajectory));
+    trajectory_of_[index] = index;
+    current.push_back(index);
+    tracklets_.push_back(std::move(t));
+  }
+  {
+    StageTimer timer(&stats_.association_s);
+    std::swap(previous_, current);  // previous_: window c; current: window c - 1
+    if (!current.empty() && !previous_.empty()) {
+      std::vector<const Tracklet*> ending, starting;
+      std::vector<std::optional<Eigen::Vector2d>> before;
+      for (int i : current) {
+        ending.push_back(&tracklets_[i]);
+        const SdatTrajectory& x = open_.at(trajectory_of_.at(i));
+        before.push_back(x.p_W.size() >= 3 ? std::optional(x.p_W[x.p_W.size() - 3])
+                                           : std::nullopt);
+      }
+      for (int k : previous_) starting.push_back(&tracklets_[k]);
+      for (const Link& link :
+           SelectLinks(ConsecutiveLinkCandidates(ending, before, starting, energy_))) {
+        Tracklet& a = tracklets_[current[link.from]];
+        Tracklet& b = tracklets_[previous_[link.to]];
+        const Eigen::Vector2d merged = 0.5 * (a.end_W + b.begin_W);
+        a.end_W = merged;
+        b.begin_W = merged;
+        const int x_key = trajectory_of_.at(current[link.from]);
+        const int y_key = trajectory_of_.at(previous_[link.to]);
+        SdatTrajectory& x = open_.at(x_key);
+        SdatTrajectory& y = open_.at(y_key);
+        x.p_W.back() = merged;
+        x.t_s.push_back(b.t_end_s);
+        x.p_W.push_back(b.end_W);
+        x.tracklets.push_back(previous_[link.to]);
+        x.last_window = c;
+        x.energy += y.energy + link.delta_energy;
+        trajectory_of_[previous_[link.to]] = x_key;
+        open_.erase(y_key);
+      }
+    }
+    // Window c - 1 is associated on both sides: its points are no longer needed.
+    for (int i : current) {
+      tracklets_[i].inliers.clear();
+      tracklets_[i].inliers.shrink_to_fit();
+    }
+    LinkAcrossGaps(c);
+    RetireBefore(c - config_.max_gap_windows);
+  }
+}
+
+// The semi-global pass: trajectories that ended two or more windows ago meet
+// the ones that start in window c.
+void SdatTracker::LinkAcrossGaps(int c) {
+  std::vector<int> end_keys, start_keys;
+  for (const auto& [key, t] : open_) {
+    if (t.last_window <= c - 2 && t.last_window >= c - 1 - config_.max_gap_windows) {
+      end_keys.push_back(key);
+    }
+    if (t.first_window == c) start_keys.push_back(key);
+  }
+  if (end_keys.empty() || start_keys.empty()) return;
+  std::vector<const SdatTrajectory*> ends, starts;
+  for (int key : end_keys) ends.push_back(&open_.at(key));
+  for (int key : start_keys) starts.push_back(&open_.at(key));
+  const std::vector<Link> links = SelectLinks(GapLinkCandidates(ends, starts, energy_));
+  for (const Link& link : links) {
+    SdatTrajectory& x = open_.at(end_keys[link.from]);
+    SdatTrajectory& y = open_.at(start_keys[link.to]);
+    x.t_s.insert(x.t_s.end(), y.t_s.begin(), y.t_s.end());
+    x.p_W.insert(x.p_W.end(), y.p_W.begin(), y.p_W.end());
+    x.tracklets.insert(x.tracklets.end(), y.tracklets.begin(), y.tracklets.end());
+    for (int i : y.tracklets) trajectory_of_[i] = end_keys[link.from];
+    x.last_window = y.last_window;
+    x.energy += y.energy + link.delta_energy;
+    open_.erase(start_keys[link.to]);
+  }
+}
+
+// Trajectories that ended before `window` can no longer be linked.
+void SdatTracker::RetireBefore(int window) {
+  for (auto it = open_.begin(); it != open_.end();) {
+    if (it->second.last_window < window) {
+      for (int i : it->second.tracklets) trajectory_of_.erase(i);
+      closed_.push_back(std::move(it->second));
+      it = open_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+std::vector<Track> SdatTracker::Finish() {
+  std::vector<LabelledSweep> rest;
+  {
+    StageTimer timer(&stats_.detection_s);
+    rest = nearest_point_ ? nearest_point_->Flush() : max_distance_->Flush();
+  }
+  for (const LabelledSweep& l : rest) OnLabelled(l);
+  while (!points_.empty()) ProcessWindow(next_window_++);
+  RetireBefore(next_window_ + 1);
+  std::vector<const SdatTrajectory*> kept;
+  for (const SdatTrajectory& t : closed_) {
+    if (t.energy < 0.0 && t.duration_s() >= config_.min_track_duration_s &&
+        (t.p_W.back() - t.p_W.front()).norm() >= config_.min_track_displacement_m) {
+      kept.push_back(&t);
+    }
+  }
+  std::sort(kept.begin(), kept.end(), [](const SdatTrajectory* a, const SdatTrajectory* b) {
+    if (a->t_s.front() != b->t_s.front()) return a->t_s.front() < b->t_s.front();
+    if (a->p_W.front().x() != b->p_W.front().x()) return a->p_W.front().x() < b->p_W.front().x();
+    return a->p_W.front().y() < b->p_W.front().y();
+  });
+  std::vector<Track> tracks;
+  for (const SdatTrajectory* t : kept) {
+    Track track{.id = static_cast<int>(tracks.size()) + 1, .samples = {}};
+    for (std::size_t i = 0; i < t->t_s.size(); ++i) {
+      track.samples.push_back({.t_s = t->t_s[i], .p_W = t->p_W[i]});
+    }
+    for (int i : t->tracklets) tracklets_[i].track_id = track.id;
+    tracks.push_back(std::move(track));
+  }
+  for (Tracklet& t : tracklets_) {
+    t.inliers.clear();
+    t.inliers.shrink_to_fit();
+  }
+  return tracks;
+}
+
+void WriteTrackletsCsv(std::ostream& out, const std::vector<Tracklet>& tracklets) {
+  out << "window,t_begin_s,x_begin_m,y_begin_m,t_end_s,x_end_m,y_end_m,num_inliers,"
+         "delta_energy,track_id\n";
+  out << std::fixed;
+  for (const Tracklet& t : tracklets) {
+    out << t.window << ',' << std::setprecision(6) << t.t_begin_s << ',' << std::setprecision(4)
+        << t.begin_W.x() << ',' << t.begin_W.y() << ',' << std::setprecision(6) << t.t_end_s
+        << ',' << std::setprecision(4) << t.end_W.x() << ',' << t.end_W.y() << ','
+        << t.num_inliers << ',' << std::setprecision(3) << t.delta_energy << ',' << t.track_id
+        << '\n';
+  }
+}
+
+}  // namespace footfall
