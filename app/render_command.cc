@@ -102,9 +102,7 @@ std::vector<std::filesystem::path> RenderRun(const RenderOptions& options) {
   written.push_back(out / "spacetime.png");
   if (!options.camera) return written;
 
-  // The cameras of the scenario at their poses. Their own keys (CameraConfig)
-  // are not part of SensorSpec yet, so each renders with the defaults until
-  // app/scenario.h carries them.
+  // The cameras of the scenario at their poses, with their own keys.
   struct Camera {
     std::string name;
     CameraConfig config;

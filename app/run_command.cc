@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/progress.h"
+#include "app/render_command.h"
 #include "app/run.h"
 #include "app/scenario.h"
 #include "base/number_text.h"
@@ -16,6 +17,7 @@ struct RunArguments {
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
   std::vector<std::string> overrides;
+  bool render{false};
 };
 }  // namespace
 
@@ -36,6 +38,8 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--set", args->overrides,
                   "Override any scenario key: KEY.PATH=VALUE, list items by index "
                   "(e.g. --set crowd.step_s=0.05 --set sensors.0.pose.yaw_deg=90); repeatable");
+  run->add_flag("--render", args->render,
+                "Then draw the run's pictures and videos into OUT/render, as footfall render does");
   run->callback([args] {
     std::vector<std::string> overrides = args->overrides;
     if (args->seed) overrides.push_back("seed=" + std::to_string(*args->seed));
@@ -46,6 +50,13 @@ void AddRunCommand(CLI::App& app) {
                                         : std::filesystem::path(args->out);
     const RunSummary summary = RunScenario(scenario, options);
     std::cout << summary.Describe();
+    if (args->render) {
+      RenderOptions render;
+      render.run_dir = summary.out_dir;
+      for (const auto& file : RenderRun(render)) {
+        std::cout << "footfall: drew " << file.string() << "\n";
+      }
+    }
   });
 }
 
