@@ -9,13 +9,13 @@
 
 #include "app/laser_recording.h"
 #include "app/output_dir.h"
-#include "app/run_tracker.h"
-#include "render/camera_recorder.h"
 #include "app/progress.h"
+#include "app/run_tracker.h"
 #include "base/atomic_file.h"
 #include "metrics/detections.h"
 #include "metrics/report.h"
 #include "metrics/score.h"
+#include "render/camera_recorder.h"
 #include "sim/ground_truth.h"
 #include "sim/world.h"
 
@@ -143,10 +143,10 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   summary.laser_frames = lasers.frames();
   summary.laser_firings = lasers.firings();
   for (const SensorSpec& spec : scenario.sensors) {
+    if (spec.type == "camera") summary.outputs.push_back("camera_" + spec.name + ".mp4");
     if (!spec.record) continue;
     if (spec.type == "lda") summary.outputs.push_back("lda_" + spec.name + ".csv");
     if (spec.type == "hdl64e") summary.outputs.push_back("hdl_" + spec.name + ".pcap");
-    if (spec.type == "camera") summary.outputs.push_back("camera_" + spec.name + ".mp4");
   }
 
   nlohmann::ordered_json run;

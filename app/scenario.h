@@ -35,9 +35,10 @@ struct SensorSpec {
   std::string name;
   std::string type{"lda"};
   PoseConfig pose;
-  /// Writes the sensor's stream into the run folder (docs/formats.md); false
-  /// still simulates it for gt.csv's visibility and the trackers. An LD-A's scan
-  /// log takes about 320 MB per minute, an HDL-64E's pcap and labels 580 MB.
+  /// Laser sensors: writes the sensor's stream into the run folder
+  /// (docs/formats.md); false still simulates it for gt.csv's visibility and the
+  /// trackers. An LD-A's scan log takes about 320 MB per minute, an HDL-64E's
+  /// pcap and labels 580 MB. A camera always writes its (compressed) video.
   bool record{true};
   LdaConfig lda;        ///< Read and written when type is lda.
   Hdl64eConfig hdl64e;  ///< Read and written when type is hdl64e.
