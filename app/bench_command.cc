@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/laser_recording.h"
 #include "app/output_dir.h"
 #include "app/scenario.h"
 #include "base/input_error.h"
@@ -81,9 +82,7 @@ Figures BenchWorld(const Scenario& s, double rate_hz, const std::filesystem::pat
 void BenchLaser(const Scenario& s, const SensorSpec& spec, int threads,
                 const std::filesystem::path& work_dir) {
   World world({s.crowd, s.bodies, s.gait}, s.seed, s.duration_s, work_dir);
-  LaserSensor sensor{spec.name, spec.pose.ToIsometry(), spec.lda};
-  if (spec.type == "hdl64e") sensor.config = spec.hdl64e;
-  LaserSimulator lasers(s.scene, {sensor}, s.seed, {.num_threads = threads});
+  LaserSimulator lasers(s.scene, {*ToLaserSensor(spec)}, s.seed, {.num_threads = threads});
   const double rate_hz = s.evaluation.rate_hz;
   const int last = static_cast<int>(std::floor(s.duration_s * rate_hz + 1e-9));
   double wall_s = 0.0, person_s = 0.0;
@@ -161,7 +160,7 @@ void AddBenchCommand(CLI::App& app) {
                 ShortestText(s.duration_s).c_str(), ShortestText(s.evaluation.rate_hz).c_str());
     bool any = false;
     for (const SensorSpec& spec : s.sensors) {
-      if (spec.type != "lda" && spec.type != "hdl64e") continue;
+      if (!ToLaserSensor(spec)) continue;
       BenchLaser(s, spec, sargs->threads, work.staging());
       any = true;
     }

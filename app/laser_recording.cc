@@ -22,6 +22,12 @@ std::map<int, int> CountReturns(const std::vector<LaserReturn>& returns) {
 
 }  // namespace
 
+std::optional<LaserSensor> ToLaserSensor(const SensorSpec& spec) {
+  if (spec.type == "lda") return LaserSensor{spec.name, spec.pose.ToIsometry(), spec.lda};
+  if (spec.type == "hdl64e") return LaserSensor{spec.name, spec.pose.ToIsometry(), spec.hdl64e};
+  return std::nullopt;
+}
+
 struct LaserRecording::Writer {
   std::optional<ScanLogWriter> scans;
   std::optional<VelodynePcapWriter> sweeps;
@@ -31,14 +37,10 @@ LaserRecording::LaserRecording(const Scenario& scenario, const std::filesystem::
   std::vector<LaserSensor> lasers;
   std::vector<bool> record;
   for (const SensorSpec& spec : scenario.sensors) {
-    if (spec.type == "lda") {
-      lasers.push_back({spec.name, spec.pose.ToIsometry(), spec.lda});
-    } else if (spec.type == "hdl64e") {
-      lasers.push_back({spec.name, spec.pose.ToIsometry(), spec.hdl64e});
-    } else {
-      continue;
+    if (std::optional<LaserSensor> laser = ToLaserSensor(spec)) {
+      lasers.push_back(*std::move(laser));
+      record.push_back(spec.record);
     }
-    record.push_back(spec.record);
   }
   if (lasers.empty()) return;
   simulator_ = std::make_unique<LaserSimulator>(scenario.scene, lasers, scenario.seed,
@@ -52,8 +54,10 @@ LaserRecording::LaserRecording(const Scenario& scenario, const std::filesystem::
       const std::string stem = "hdl_" + sensor.name;
       writer->sweeps.emplace(dir / (stem + ".pcap"), dir / (stem + ".labels"), hdl->calibration());
       WriteVelodyneCalibrationYaml(hdl->calibration(), dir / (stem + ".yaml"));
+      files_.push_back(stem + ".pcap");
     } else {
-      writer->scans.emplace(dir / ("lda_" + sensor.name + ".csv"));
+      files_.push_back("lda_" + sensor.name + ".csv");
+      writer->scans.emplace(dir / files_.back());
     }
     writers_.push_back(std::move(writer));
     count_columns_.push_back("returns_" + sensor.name);

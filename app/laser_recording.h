@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,9 @@
 #include "sim/world.h"
 
 namespace footfall {
+
+/// The laser model of a scenario's sensor entry, or nothing for a camera.
+std::optional<LaserSensor> ToLaserSensor(const SensorSpec& spec);
 
 /// The laser sensors of a run (the scenario's `lda` and `hdl64e` entries):
 /// simulates them interval by interval, writes their outputs into the run folder
@@ -33,6 +37,8 @@ class LaserRecording {
   LaserRecording& operator=(const LaserRecording&) = delete;
 
   bool empty() const { return !simulator_; }
+  /// The main file of each recorded sensor, as named in the run folder.
+  const std::vector<std::string>& files() const { return files_; }
   /// Names of the visibility columns, returns_NAME per laser sensor, in scenario order.
   const std::vector<std::string>& count_columns() const { return count_columns_; }
 
@@ -54,6 +60,7 @@ class LaserRecording {
   std::unique_ptr<LaserSimulator> simulator_;
   std::vector<std::unique_ptr<Writer>> writers_;  // by laser sensor id
   std::vector<std::string> count_columns_;
+  std::vector<std::string> files_;
   std::vector<std::map<int, int>> counts_;
   LaserOutput last_;
   std::int64_t frames_{0};

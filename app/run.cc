@@ -142,11 +142,9 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   summary.simulated_s = scenario.duration_s;
   summary.laser_frames = lasers.frames();
   summary.laser_firings = lasers.firings();
+  summary.outputs = lasers.files();
   for (const SensorSpec& spec : scenario.sensors) {
     if (spec.type == "camera") summary.outputs.push_back("camera_" + spec.name + ".mp4");
-    if (!spec.record) continue;
-    if (spec.type == "lda") summary.outputs.push_back("lda_" + spec.name + ".csv");
-    if (spec.type == "hdl64e") summary.outputs.push_back("hdl_" + spec.name + ".pcap");
   }
 
   nlohmann::ordered_json run;

@@ -186,6 +186,11 @@ void World::ForgetBefore(double t_s) {
   }
 }
 
+bool World::PresentAt(int id, double t_s) const {
+  const auto it = agents_.find(id);
+  return it != agents_.end() && it->second->PresentAt(t_s);
+}
+
 std::vector<int> World::PersonsAt(double t_s) const {
   std::vector<int> ids;
   for (const auto& [id, agent] : agents_) {

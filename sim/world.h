@@ -61,6 +61,8 @@ class World {
   /// Drops history before `t_s` (memory stays bounded in long runs).
   void ForgetBefore(double t_s);
 
+  /// Whether object `id` is present at `t_s` (false for an unknown id). @pre as StateAt.
+  bool PresentAt(int id, double t_s) const;
   /// Ids of the persons present at `t_s`, ascending. @pre as StateAt.
   std::vector<int> PersonsAt(double t_s) const;
   /// The full walking pose of person `id` at `t_s` (feet, arms, phase), to pose

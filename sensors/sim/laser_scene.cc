@@ -242,12 +242,11 @@ struct LaserScene::Impl {
   static void Pose(const World& world, Visit& v) {
     for (int k = 0; k < v.mesh.num_steps(); ++k) {
       const double t_s = v.mesh.StepTime(k);
-      const std::optional<AgentState> state = world.AgentAt(v.id, t_s);
-      v.mesh.SetPresent(k, state.has_value());
-      if (!state) continue;
+      v.mesh.SetPresent(k, world.PresentAt(v.id, t_s));
+      if (!v.mesh.present(k)) continue;
       const std::span<Eigen::Vector3f> out = v.mesh.Step(k);
       if (v.cls == AgentClass::kVehicle) {
-        VehicleBox(*state, out);
+        VehicleBox(*world.AgentAt(v.id, t_s), out);
       } else {
         world.mesh(v.id).Pose(world.PersonPoseAt(v.id, t_s), out);
       }
@@ -492,7 +491,7 @@ void LaserScene::Update(const World& world, double t_begin_s, double t_end_s,
                         .mesh = MovingMesh(topology, steps, t0_s, t1_s)});
     }
   }
-  // BodyMesh::Pose, World::AgentAt and World::PersonPoseAt may run concurrently.
+  // BodyMesh::Pose and World's const queries may run concurrently.
   tbb::parallel_for(std::size_t{0}, visits.size(),
                     [&](std::size_t i) { Impl::Pose(world, visits[i]); });
   s.visits.clear();

@@ -47,8 +47,7 @@ void RayCoverage::Add(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& di
 
 void RayCoverage::Intervals(const Eigen::Vector2d& centre_W, double radius_m,
                             std::vector<TimeInterval>* out) const {
-  const std::size_t begin = out->size();
-  out->insert(out->end(), vertical_.begin(), vertical_.end());
+  std::vector<TimeInterval> mine = vertical_;
   const Eigen::Vector2d d = centre_W - origin_W_;
   const double reach_m = radius_m + spread_m_;
   const double distance_m = d.norm();
@@ -62,10 +61,8 @@ void RayCoverage::Intervals(const Eigen::Vector2d& centre_W, double radius_m,
   }
   for (int i = 0; i < num_bins; ++i) {
     const std::vector<TimeInterval>& bin = bins_[(first_bin + i) % kNumBins];
-    out->insert(out->end(), bin.begin(), bin.end());
+    mine.insert(mine.end(), bin.begin(), bin.end());
   }
-  std::vector<TimeInterval> mine(out->begin() + static_cast<std::ptrdiff_t>(begin), out->end());
-  out->resize(begin);
   MergeIntervals(&mine, join_s_);
   out->insert(out->end(), mine.begin(), mine.end());
 }
