@@ -6,10 +6,12 @@
 #include <CLI/CLI.hpp>
 
 #include "app/bench_command.h"
+#include "app/regress_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
 #include "app/scenario_command.h"
 #include "app/score_command.h"
+#include "app/sweep_command.h"
 #include "app/track_command.h"
 #include "base/input_error.h"
 
@@ -26,6 +28,8 @@ int main(int argc, char** argv) {
   footfall::AddBenchCommand(app);
   footfall::AddRenderCommand(app);
   footfall::AddTrackCommand(app);
+  footfall::AddSweepCommand(app);
+  footfall::AddRegressCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -105,6 +105,15 @@ struct Archive::Impl {
     return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
   }
 
+  // Where a key at `path` was written: also an override below it, which
+  // created the key (--set tracker.typo.x=1 creates 'typo').
+  std::string WhereKey(const YAML::Node& node, const std::string& path) const {
+    for (const Override& o : overrides) {
+      if (o.path.starts_with(path + ".")) return o.text;
+    }
+    return Where(node, path);
+  }
+
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
                          const std::string& message) const {
     throw InputError(Where(node, path) + ": " + (path.empty() ? "" : path + ": ") +
@@ -145,7 +154,7 @@ struct Archive::Impl {
       } else {
         message += "; expected one of: " + Join(known);
       }
-      throw InputError(Where(it->first, Child(frame.path, key)) + ": " +
+      throw InputError(WhereKey(it->first, Child(frame.path, key)) + ": " +
                        (frame.path.empty() ? "" : frame.path + ": ") + message);
     }
   }
@@ -509,6 +518,31 @@ void Archive::Visit(std::string_view key, std::vector<Eigen::Vector2d>* value) {
   *value = std::move(parsed);
 }
 
+void Archive::Visit(std::string_view key, std::vector<LocatedText>* value) {
+  Impl& s = *impl_;
+  if (!s.reading) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const LocatedText& v : *value) list.push_back(v.text);
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    s.top().node[std::string(key)] = list;
+    return;
+  }
+  YAML::Node node = s.Lookup(key);
+  if (!node.IsDefined()) return;
+  const std::string path = Child(s.top().path, key);
+  if (!node.IsSequence()) s.Fail(node, path, "got " + Quote(node) + "; expected a list of values");
+  std::vector<LocatedText> parsed;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node item = node[i];
+    const std::string item_path = path + "." + std::to_string(i);
+    if (!item.IsScalar()) {
+      s.Fail(item, item_path, "got " + Quote(item) + "; expected a plain value (number, text, true/false)");
+    }
+    parsed.push_back({item.Scalar(), s.Where(item, item_path) + ": " + item_path});
+  }
+  *value = std::move(parsed);
+}
+
 void Archive::VisitChoice(std::string_view key, std::string* value,
                           const std::vector<std::string>& allowed) {
   Impl& s = *impl_;
@@ -550,6 +584,21 @@ void Archive::VisitPath(std::string_view key, std::filesystem::path* value) {
 void Archive::Require(bool condition, const std::string& message) {
   if (condition || !impl_->reading) return;
   impl_->Fail(impl_->top().node, impl_->top().path, message);
+}
+
+bool Archive::Has(std::string_view key) const {
+  if (!impl_->reading) return false;
+  const YAML::Node& map = impl_->frames.back().node;
+  return map.IsMap() && map[std::string(key)].IsDefined();
+}
+
+std::string Archive::Where(std::string_view key) const {
+  const Impl::Frame& frame = impl_->frames.back();
+  const YAML::Node& map = frame.node;
+  const YAML::Node node = map.IsMap() ? map[std::string(key)] : YAML::Node();
+  if (!node.IsDefined()) return impl_->Where(frame.node, frame.path) + ": " + frame.path;
+  const std::string path = Child(frame.path, key);
+  return impl_->Where(node, path) + ": " + path;
 }
 
 void Archive::FailAt(std::string_view key, const std::string& message) {

@@ -51,6 +51,14 @@ inline Range AboveUpTo(double min, double max) {
 
 class Archive;
 
+/// A plain YAML value kept as its text, with where it was written
+/// ("FILE:LINE:COLUMN: KEY.PATH"), for values checked only later in another
+/// context (a sweep's parameter values, applied as scenario overrides).
+struct LocatedText {
+  std::string text;
+  std::string where;
+};
+
 /// A config struct that lists its fields once, for reading and writing YAML:
 ///
 ///   struct CrowdConfig {
@@ -108,6 +116,8 @@ class Archive {
   void Visit(std::string_view key, Eigen::Vector3d* value);
   /// A list of [x, y] points, e.g. a polygon.
   void Visit(std::string_view key, std::vector<Eigen::Vector2d>* value);
+  /// A list of plain values (numbers, text, truth values), kept as written.
+  void Visit(std::string_view key, std::vector<LocatedText>* value);
 
   /// A string that must be one of `allowed`.
   void VisitChoice(std::string_view key, std::string* value,
@@ -145,6 +155,12 @@ class Archive {
   /// Throws the located error of Require at the value of `key` in the current
   /// mapping (or at the mapping, when the key is absent).
   [[noreturn]] void FailAt(std::string_view key, const std::string& message);
+  /// Reading: whether the current mapping has `key` (for keys whose presence
+  /// chooses between alternatives). Writing: false.
+  bool Has(std::string_view key) const;
+  /// "FILE:LINE:COLUMN: KEY.PATH" of `key`'s value in the current mapping (of the
+  /// mapping, when the key is absent), for errors found after reading.
+  std::string Where(std::string_view key) const;
 
   /// Reads the whole document into `root`. Reading only.
   template <Serializable T>

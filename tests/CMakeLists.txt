@@ -25,6 +25,16 @@ add_test(NAME metrics_reference_check
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/metrics/reference_check.py $<TARGET_FILE:footfall> 1 100
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 footfall_module_tests(app footfall_cli)
+# footfall regress on the fixed scenarios of scenarios/regression/: fails when a
+# tracker got worse than the committed expectations.
+add_test(NAME regress COMMAND footfall regress --out ${CMAKE_BINARY_DIR}/regress
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# A sweep through a real single-node Slurm cluster (started by the script, as root)
+# against the same sweep run locally; skipped without root or Slurm.
+add_test(NAME slurm_sweep
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/app/slurm_sweep_test.sh $<TARGET_FILE:footfall>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77)
 # trackers and render list their own test executables (several targets each).
 foreach(module trackers render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

@@ -1,38 +1,16 @@
 // The footfall program as a user runs it: exit codes and messages on stderr.
-#include <sys/wait.h>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
+
+#include "tests/app/run_footfall.h"
 
 namespace footfall {
 namespace {
 
 using ::testing::HasSubstr;
-
-struct Result {
-  int exit_code{-1};
-  std::string output;  // stdout and stderr together
-};
-
-Result RunFootfall(const std::string& arguments) {
-  const char* bin = std::getenv("FOOTFALL_BIN");
-  if (bin == nullptr) ADD_FAILURE() << "FOOTFALL_BIN is not set (ctest sets it)";
-  const std::string command = std::string(bin ? bin : "footfall") + " " + arguments + " 2>&1";
-  Result result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) {
-    result.output.append(buffer.data(), n);
-  }
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using Result = FootfallResult;
 
 TEST(CliTest, HelpExplainsEachSubcommand) {
   const Result r = RunFootfall("--help");

@@ -1,0 +1,192 @@
+#include "app/sweep_local.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <deque>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "app/child_process.h"
+#include "base/atomic_file.h"
+#include "base/input_error.h"
+
+namespace footfall {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// An exclusive lock on DIR/.lock for the sweep's lifetime (released by the
+// kernel when the process ends, however it ends).
+class FolderLock {
+ public:
+  explicit FolderLock(const std::filesystem::path& file)
+      : fd_(::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      if (fd_ >= 0) ::close(fd_);
+      throw InputError(file.parent_path().string() +
+                       ": another footfall sweep is running in this folder; expected one "
+                       "sweep per folder at a time");
+    }
+  }
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+// Blocks the signals the sweep waits for, for its lifetime, so that it can
+// wait for them (sigtimedwait) instead of handling them asynchronously.
+class BlockedSignals {
+ public:
+  BlockedSignals() {
+    sigemptyset(&set_);
+    for (int s : {SIGCHLD, SIGINT, SIGTERM, SIGHUP}) sigaddset(&set_, s);
+    ::sigprocmask(SIG_BLOCK, &set_, &old_);
+  }
+  ~BlockedSignals() { ::sigprocmask(SIG_SETMASK, &old_, nullptr); }
+  BlockedSignals(const BlockedSignals&) = delete;
+  BlockedSignals& operator=(const BlockedSignals&) = delete;
+  const sigset_t& set() const { return set_; }
+
+ private:
+  sigset_t set_;
+  sigset_t old_;
+};
+
+std::string Minutes(double s) {
+  if (s < 90) return std::to_string(static_cast<int>(std::ceil(s))) + " s";
+  return std::to_string(static_cast<int>(std::round(s / 60))) + " min";
+}
+
+// The last lines of a run's log, for a failure record when the run could not
+// write its own (it crashed or was killed).
+std::string Tail(const std::filesystem::path& log, std::size_t lines) {
+  std::ifstream in(log);
+  std::deque<std::string> last;
+  for (std::string line; std::getline(in, line);) {
+    last.push_back(line);
+    if (last.size() > lines) last.pop_front();
+  }
+  std::string out;
+  for (const std::string& l : last) out += l + "\n";
+  return out;
+}
+
+class ProgressLine {
+ public:
+  ProgressLine(int total, int done_before)
+      : total_(total), done_before_(done_before),
+        terminal_(::isatty(STDERR_FILENO) && std::getenv("CI") == nullptr),
+        start_(Clock::now()), last_(start_) {}
+
+  void Update(const SweepTally& t, int running, bool force) {
+    const Clock::time_point now = Clock::now();
+    const double since_last = std::chrono::duration<double>(now - last_).count();
+    if (!force && since_last < (terminal_ ? 0.5 : 10.0)) return;
+    last_ = now;
+    const int finished = t.done + t.failed;
+    const int left = total_ - done_before_ - finished;
+    std::ostringstream line;
+    line << "footfall: sweep " << done_before_ + t.done << "/" << total_ << " done, " << t.failed
+         << " failed, " << running << " running";
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (finished > 0 && left > 0) {
+      // At the pace of the runs finished so far, with the same number at once.
+      line << ", about " << Minutes(elapsed / finished * left) << " left";
+    }
+    if (terminal_) {
+      std::cerr << "\r" << line.str() << "\x1b[K" << std::flush;
+    } else {
+      std::cerr << line.str() << "\n";
+    }
+  }
+  void End() {
+    if (terminal_) std::cerr << "\n";
+  }
+
+ private:
+  int total_;
+  int done_before_;
+  bool terminal_;
+  Clock::time_point start_;
+  Clock::time_point last_;
+};
+
+}  // namespace
+
+SweepTally RunSweepLocally(const SweepPlan& plan, const SweepDir& dir,
+                           const LocalSweepOptions& options) {
+  FolderLock lock(dir.root() / ".lock");
+  std::deque<const SweepRun*> pending;
+  for (const SweepRun* r : dir.Unfinished(plan)) pending.push_back(r);
+  SweepTally tally;
+  tally.total = static_cast<int>(plan.runs.size());
+  tally.done_before = tally.total - static_cast<int>(pending.size());
+  const int jobs = std::max(1, options.jobs);
+  std::cerr << "footfall: sweep of " << tally.total << " runs into " << dir.root().string()
+            << ": " << tally.done_before << " done already, " << pending.size()
+            << " to run, " << jobs << " at a time\n";
+
+  const std::string self = SelfExecutable().string();
+  BlockedSignals signals;
+  std::map<pid_t, const SweepRun*> running;
+  ProgressLine progress(tally.total, tally.done_before);
+  while (!pending.empty() || !running.empty()) {
+    while (!tally.interrupted && !pending.empty() && static_cast<int>(running.size()) < jobs) {
+      const SweepRun* run = pending.front();
+      pending.pop_front();
+      dir.ClearLeftovers(run->name);
+      running[StartLogged({self, "sweep", "task", dir.root().string(), run->name},
+                          dir.log(run->name))] = run;
+    }
+    progress.Update(tally, static_cast<int>(running.size()), false);
+    const timespec timeout{1, 0};
+    siginfo_t info;
+    const int signal = ::sigtimedwait(&signals.set(), &info, &timeout);
+    if ((signal == SIGINT || signal == SIGTERM || signal == SIGHUP) && !tally.interrupted) {
+      tally.interrupted = true;
+      pending.clear();
+      for (const auto& [pid, run] : running) ::kill(pid, SIGTERM);
+    }
+    int status = 0;
+    for (pid_t pid; (pid = ::waitpid(-1, &status, WNOHANG)) > 0;) {
+      const auto it = running.find(pid);
+      if (it == running.end()) continue;
+      const SweepRun* run = it->second;
+      running.erase(it);
+      if (dir.Done(run->name)) {
+        ++tally.done;
+      } else if (!tally.interrupted) {
+        ++tally.failed;
+        // The task records its own errors; a crash or a kill leaves that to us.
+        if (!std::filesystem::exists(dir.failure(run->name))) {
+          AtomicFile out(dir.failure(run->name));
+          out.stream() << "the run " << DescribeExit(status) << "; the end of "
+                       << dir.log(run->name).string() << ":\n"
+                       << Tail(dir.log(run->name), 20);
+          out.Commit();
+        }
+      }
+    }
+  }
+  progress.Update(tally, 0, true);
+  progress.End();
+  for (const SweepRun& r : plan.runs) {
+    if (!dir.Done(r.name)) dir.ClearLeftovers(r.name);
+  }
+  return tally;
+}
+
+}  // namespace footfall

@@ -1,0 +1,9 @@
+# Expected metrics of footfall's regression cases: `footfall regress` runs each
+# scenario (a folder beside this file) with its tracker and fails with a table when
+# MOTA or IDF1 falls, or ID switches rise, by more than the tolerance. The runs are
+# deterministic, so any change comes from the code. When a change is meant to move
+# them, `footfall regress --update` rewrites this file: review its diff.
+tolerance: {mota: 0.01, id_switches: 0, idf1: 0.01}
+cases:
+  - {scenario: crossing, tracker: cui_laser, mota: 0.6818, id_switches: 3, idf1: 0.5639}
+  - {scenario: square, tracker: sdat, mota: 0.9375, id_switches: 0, idf1: 0.9677}
