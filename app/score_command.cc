@@ -28,6 +28,7 @@ struct ScoreFlags {
   std::string roi;
   std::string min_returns;
   std::string min_pixels;
+  std::string visibility_above;
   std::vector<std::string> classes{"person"};
   std::vector<std::string> ignore_classes;
   std::string format{"auto"};
@@ -72,11 +73,12 @@ void ParseRoi(const std::string& text, ScoreConfig* config) {
     const std::size_t comma = vertex.find(',');
     if (comma == std::string::npos) {
       throw InputError("--roi: vertex '" + vertex +
-                       "' is not x,y; expected 'gt' or a polygon \"x,y;x,y;x,y\" in metres");
+                       "' is not x,y; expected 'gt' or a polygon \"x,y;x,y;x,y\" (metres; "
+                       "pixels with --match box)");
     }
-    const double x = ParseDoubleFlag("--roi", vertex.substr(0, comma), "x,y in metres");
-    const double y = ParseDoubleFlag("--roi", vertex.substr(comma + 1), "x,y in metres");
-    config->roi_polygon_m.emplace_back(x, y);
+    const double x = ParseDoubleFlag("--roi", vertex.substr(0, comma), "x,y");
+    const double y = ParseDoubleFlag("--roi", vertex.substr(comma + 1), "x,y");
+    config->roi_polygon.emplace_back(x, y);
     start = semicolon + 1;
   }
 }
@@ -115,6 +117,10 @@ ScoreConfig MakeConfig(const ScoreFlags& f) {
   }
   if (!f.min_pixels.empty()) {
     c.min_pixels = ParseIntFlag("--min-pixels", f.min_pixels, "an integer >= 1");
+  }
+  if (!f.visibility_above.empty()) {
+    c.visibility_above =
+        ParseDoubleFlag("--visibility-above", f.visibility_above, "a ratio in [0, 1)");
   }
   c.classes = f.classes;
   c.ignore_classes = f.ignore_classes;
@@ -190,11 +196,15 @@ void AddScoreCommand(CLI::App& app) {
                     "threshold)");
   score->add_option("--roi", f->roi,
                     "Region of interest: 'gt' (the in_roi column) or a polygon \"x,y;x,y;x,y\" "
-                    "in metres; objects outside are ignored");
+                    "in metres (in pixels with --match box, tested at each box's bottom centre); "
+                    "objects outside are ignored");
   score->add_option("--min-returns", f->min_returns,
                     "Observable: at least this many laser returns (default 1)");
   score->add_option("--min-pixels", f->min_pixels,
                     "Observable: or at least this many visible pixels (default 1)");
+  score->add_option("--visibility-above", f->visibility_above,
+                    "Observable: or, for MOTChallenge ground truth, a visibility ratio above "
+                    "this (default 0)");
   score->add_option("--classes", f->classes, "CSV classes scored (default person)")->delimiter(',');
   score
       ->add_option("--ignore-classes", f->ignore_classes,

@@ -435,11 +435,19 @@ DetectionTable ParseMotChallenge(std::string_view text, const std::string& name,
     } else if (is_gt && fields.size() >= 8) {
       d.class_id = static_cast<int>(ParseInteger(fields[7], name, at, "class (field 8)",
                                                  std::numeric_limits<int>::min(), true));
+      if (fields.size() >= 9) {
+        d.visibility = ParseFinite(fields[8], name, at, "visibility (field 9)", "a ratio in [0, 1]");
+        if (d.visibility < 0 || d.visibility > 1) {
+          Fail(name, at, "visibility (field 9): " + std::string(fields[8]) +
+                             " is out of range; expected a ratio in [0, 1]");
+        }
+      }
     }
     table.rows.push_back(d);
   }
   table.has_world = layout >= 10;
   table.has_class = is_gt && layout >= 8 && layout < 10;
+  table.has_visibility_ratio = is_gt && layout == 9;
   SortAndCheckUnique(&table);
   return table;
 }

@@ -57,6 +57,9 @@ struct Detection {
   /// Sums over the `returns_*` / `pixels_*` columns; -1 when there are none.
   std::int64_t returns{-1};
   std::int64_t pixels{-1};
+  /// MOTChallenge ground truth's visibility ratio (field 9 of MOT16/17/20): the
+  /// share of the box not occluded, in [0, 1]; NaN when the file has none.
+  double visibility{kNaN};
 };
 
 enum class FileFormat {
@@ -74,6 +77,7 @@ struct DetectionTable {
   bool has_t{false};
   bool has_class{false};
   bool has_in_roi{false};
+  bool has_visibility_ratio{false};  ///< MOTChallenge visibility (field 9).
   /// Names of the visibility columns found (`returns_lda1`, `pixels_cam0`, ...).
   std::vector<std::string> returns_columns;
   std::vector<std::string> pixels_columns;

@@ -182,6 +182,11 @@ double BoxIou(const ImageBox& a, const ImageBox& b) {
   return intersection / union_area;
 }
 
+Eigen::Vector2d RoiPoint(const Detection& d, MatchSpace space) {
+  if (space == MatchSpace::kWorld) return {d.x_m, d.y_m};
+  return {d.box.left_px + d.box.width_px / 2, d.box.top_px + d.box.height_px};
+}
+
 std::vector<EvalSequence> BuildEvalSequences(
     const DetectionTable& gt, const DetectionTable& tracks,
     const std::vector<std::vector<GtRole>>& roles_per_set, const MatchCriterion& criterion,
@@ -236,7 +241,7 @@ std::vector<EvalSequence> BuildEvalSequences(
     if (roi_polygon) {
       outside.assign(n_tracks, 0);
       for (std::size_t t = 0; t < n_tracks; ++t) {
-        outside[t] = !InsidePolygon(*roi_polygon, {frame_tracks[t].x_m, frame_tracks[t].y_m});
+        outside[t] = !InsidePolygon(*roi_polygon, RoiPoint(frame_tracks[t], criterion.space));
         any_outside = any_outside || outside[t];
       }
     }

@@ -129,6 +129,11 @@ struct EvalSequence {
   std::size_t num_track_rows() const { return track.size(); }
 };
 
+/// The point of a row a region-of-interest polygon is tested with: its world
+/// position, or for image boxes the bottom centre of its box in pixels (where
+/// the feet are, as a ground-plane region seen in the image).
+Eigen::Vector2d RoiPoint(const Detection& d, MatchSpace space);
+
 /// Selects the rows of each score set and pairs them up.
 ///
 /// `roles_per_set` has one role vector per score set ("all", "observable"), each
@@ -138,8 +143,9 @@ struct EvalSequence {
 /// tracks are matched once to the non-deleted objects as the convention matches
 /// (most matches then least distance for kClear, greatest similarity for
 /// kMotChallenge, where kDropped rows take part too); a track matched to an
-/// ignored object is removed, and so is a track outside `roi_polygon` that
-/// matched no scored object; then only the scored objects are kept.
+/// ignored object is removed, and so is a track outside `roi_polygon` (tested at
+/// its RoiPoint) that matched no scored object; then only the scored objects are
+/// kept.
 /// @pre the tables have the positions `criterion.space` needs.
 std::vector<EvalSequence> BuildEvalSequences(
     const DetectionTable& gt, const DetectionTable& tracks,

@@ -159,13 +159,15 @@ std::string ScoreReportJson(const ScoreReport& r) {
     case RoiSource::kPolygon: {
       roi["source"] = "polygon";
       ordered_json vertices = ordered_json::array();
-      for (const Eigen::Vector2d& p : r.config.roi_polygon_m) vertices.push_back({p.x(), p.y()});
-      roi["polygon_m"] = vertices;
+      for (const Eigen::Vector2d& p : r.config.roi_polygon) vertices.push_back({p.x(), p.y()});
+      // In metres matching in the world, in pixels (box bottom centres) for boxes.
+      roi[r.criterion.space == MatchSpace::kWorld ? "polygon_m" : "polygon_px"] = vertices;
       break;
     }
   }
   j["observable_rule"] = {{"min_returns", r.config.min_returns},
-                          {"min_pixels", r.config.min_pixels}};
+                          {"min_pixels", r.config.min_pixels},
+                          {"visibility_above", r.config.visibility_above}};
   if (r.gt_format == FileFormat::kFootfallCsv) {
     j["classes"] = r.config.classes;
     j["ignore_classes"] = r.config.ignore_classes;
@@ -213,8 +215,9 @@ std::string FormatScoreTable(const ScoreReport& r) {
         << "\n";
   }
   if (r.observable) {
-    out << "  observable    >= " << r.config.min_returns
-        << " laser returns or >= " << r.config.min_pixels << " visible pixels\n";
+    out << "  observable    >= " << r.config.min_returns << " laser returns or >= "
+        << r.config.min_pixels << " visible pixels or visibility > " << r.config.visibility_above
+        << "\n";
   } else {
     out << "  observable    not scored: " << r.observable_note << "\n";
   }

@@ -126,17 +126,21 @@ void ScoreConfig::ValidateOrThrow() const {
     throw InputError("--min-pixels: " + std::to_string(min_pixels) +
                      " is out of range; expected an integer >= 1");
   }
+  if (!(visibility_above >= 0.0 && visibility_above < 1.0)) {
+    throw InputError("--visibility-above: " + Number(visibility_above) +
+                     " is out of range; expected a visibility ratio in [0, 1)");
+  }
   if (roi == RoiSource::kPolygon) {
-    if (roi_polygon_m.size() < 3) {
-      throw InputError("--roi: " + std::to_string(roi_polygon_m.size()) +
+    if (roi_polygon.size() < 3) {
+      throw InputError("--roi: " + std::to_string(roi_polygon.size()) +
                        " vertices; expected a polygon of at least 3 vertices \"x,y;x,y;x,y\"");
     }
-    for (const Eigen::Vector2d& p : roi_polygon_m) {
+    for (const Eigen::Vector2d& p : roi_polygon) {
       if (!p.allFinite()) {
         throw InputError("--roi: a vertex is not finite; expected finite x,y in metres");
       }
     }
-    if (std::abs(SignedArea(roi_polygon_m)) <= 0.0) {
+    if (std::abs(SignedArea(roi_polygon)) <= 0.0) {
       throw InputError("--roi: the polygon has zero area; expected a region");
     }
   }
@@ -186,33 +190,32 @@ ScoreReport Score(const DetectionTable& gt, const DetectionTable& tracks, const 
       if (roles[k] == GtRole::kScored && gt.rows[k].in_roi == 0) roles[k] = GtRole::kIgnored;
     }
   } else if (config.roi == RoiSource::kPolygon) {
-    if (!gt.has_world || !tracks.has_world) {
-      throw InputError((gt.has_world ? tracks.path : gt.path) +
-                       ": no world positions; expected x_m, y_m for a --roi polygon");
-    }
-    polygon = config.roi_polygon_m;
+    // RequireSpace has checked that both files have what `space` compares.
+    polygon = config.roi_polygon;
     for (std::size_t k = 0; k < gt.rows.size(); ++k) {
-      if (roles[k] == GtRole::kScored &&
-          !InsidePolygon(*polygon, {gt.rows[k].x_m, gt.rows[k].y_m})) {
+      if (roles[k] == GtRole::kScored && !InsidePolygon(*polygon, RoiPoint(gt.rows[k], space))) {
         roles[k] = GtRole::kIgnored;
       }
     }
   }
 
   std::vector<std::vector<GtRole>> roles_per_set{roles};
-  const bool has_visibility = !gt.returns_columns.empty() || !gt.pixels_columns.empty();
+  const bool has_visibility = !gt.returns_columns.empty() || !gt.pixels_columns.empty() ||
+                              gt.has_visibility_ratio;
   if (has_visibility) {
     std::vector<GtRole> observable = roles;
     for (std::size_t k = 0; k < gt.rows.size(); ++k) {
       const Detection& d = gt.rows[k];
       const bool seen = (d.returns >= 0 && d.returns >= config.min_returns) ||
-                        (d.pixels >= 0 && d.pixels >= config.min_pixels);
+                        (d.pixels >= 0 && d.pixels >= config.min_pixels) ||
+                        (d.visibility > config.visibility_above);  // false when NaN
       if (observable[k] == GtRole::kScored && !seen) observable[k] = GtRole::kIgnored;
     }
     roles_per_set.push_back(std::move(observable));
   } else {
     report.observable_note =
-        "the ground truth has no visibility columns (returns_SENSOR, pixels_CAMERA)";
+        "the ground truth has no visibility columns (returns_SENSOR, pixels_CAMERA, or "
+        "MOTChallenge's visibility)";
   }
 
   std::vector<EvalSequence> sequences =

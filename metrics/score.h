@@ -27,7 +27,7 @@ namespace footfall {
 enum class RoiSource {
   kNone,      ///< Every object counts.
   kGtColumn,  ///< Ground-truth rows with in_roi = 0 are ignored (tracks unrestricted).
-  kPolygon,   ///< Rows outside `roi_polygon_m` are ignored, objects and tracks alike.
+  kPolygon,   ///< Rows outside `roi_polygon` are ignored, objects and tracks alike.
 };
 
 struct ScoreConfig {
@@ -44,15 +44,21 @@ struct ScoreConfig {
   std::optional<double> hota_zero_distance_m{};
 
   RoiSource roi{RoiSource::kNone};
-  /// World polygon (x_m, y_m), for RoiSource::kPolygon; points on an edge are
-  /// inside. @pre >= 3 vertices, non-zero area.
-  std::vector<Eigen::Vector2d> roi_polygon_m{};
+  /// For RoiSource::kPolygon: matching in the world plane, a polygon of (x_m,
+  /// y_m); matching boxes, a polygon in image pixels that a box's bottom centre
+  /// (where the feet are) must lie in (RoiPoint). Points on an edge are inside.
+  /// @pre >= 3 vertices, non-zero area.
+  std::vector<Eigen::Vector2d> roi_polygon{};
 
   /// An object is observable in a frame when its laser returns (summed over the
   /// returns_* columns) reach min_returns or its visible pixels (pixels_*) reach
   /// min_pixels. @pre >= 1.
   std::int64_t min_returns{1};
   std::int64_t min_pixels{1};
+  /// MOTChallenge ground truth with a visibility column (MOT16/17/20, field 9):
+  /// an object is observable in a frame when its visibility ratio is above this
+  /// (default: any part of it visible). @pre in [0, 1).
+  double visibility_above{0.0};
 
   /// footfall CSV `class` values that are scored, and those ignored (a track on
   /// them is neither a hit nor a false positive). Rows of other classes are left

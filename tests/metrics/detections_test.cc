@@ -112,6 +112,9 @@ TEST(MotChallengeTest, GroundTruthAndResults) {
   EXPECT_EQ(gt.rows[1].class_id, 7);
   EXPECT_DOUBLE_EQ(gt.rows[1].confidence, 0.0);
   EXPECT_DOUBLE_EQ(gt.rows[2].box.left_px, 100.0);
+  EXPECT_TRUE(gt.has_visibility_ratio);
+  EXPECT_DOUBLE_EQ(gt.rows[1].visibility, 0.5);
+  EXPECT_DOUBLE_EQ(gt.rows[2].visibility, 0.8);
   // Results with spaces and integer-valued floats; 10 fields carry x, y.
   const DetectionTable res = ParseMotChallenge("1, 4.0, 10, 20, 30, 40, 0.9, 1.5, 2.5, -1\n",
                                                "res.txt", TableRole::kTracks);
@@ -123,6 +126,9 @@ TEST(MotChallengeTest, GroundTruthAndResults) {
 }
 
 TEST(MotChallengeTest, Rejections) {
+  EXPECT_THAT([] { ParseMotChallenge("1,1,0,0,10,10,1,1,1.2\n", "gt.txt", TableRole::kGroundTruth); },
+              ThrowsMessage<InputError>(HasSubstr(
+                  "gt.txt:1: visibility (field 9): 1.2 is out of range; expected a ratio in [0, 1]")));
   EXPECT_THAT([] { ParseMotChallenge("1,1,0,0,10\n", "res.txt", TableRole::kTracks); },
               ThrowsMessage<InputError>(HasSubstr("res.txt:1: 5 fields; expected at least 6")));
   EXPECT_THAT([] { ParseMotChallenge("1,1,0,0,10,10\n", "gt.txt", TableRole::kGroundTruth); },

@@ -107,7 +107,7 @@ TEST(BuildEvalSequencesTest, RoiPolygon) {
   const DetectionTable tracks = WorldTracks("0,1,5,5\n0,2,15,5\n0,3,30,30\n0,4,2,8\n");
   ScoreConfig config = WorldConfig(Convention::kClear);
   config.roi = RoiSource::kPolygon;
-  config.roi_polygon_m = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  config.roi_polygon = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
   // Object 2 is ignored and b with it; c is outside and matched nothing: removed;
   // d is inside: FP. TP = 1, FP = 1, FN = 0.
   for (Convention c : {Convention::kClear, Convention::kMotChallenge}) {
@@ -118,6 +118,52 @@ TEST(BuildEvalSequencesTest, RoiPolygon) {
     EXPECT_EQ(r.false_positives, 1);
     EXPECT_EQ(r.false_negatives, 0);
   }
+}
+
+TEST(BuildEvalSequencesTest, RoiPolygonInPixelsForBoxes) {
+  // Matching boxes, the polygon is in pixels and tested at a box's bottom
+  // centre: region x in [0, 200], y in [300, 500]. Object 1's box (50, 200, 40,
+  // 120) stands at (70, 320): inside; object 2's (400, 250, 40, 120) at (420,
+  // 370): outside, ignored with its track. Track 3 stands at (20 + 10, 90 + 60)
+  // = (30, 150): outside and unmatched, removed. TP = 1, FP = 0, FN = 0.
+  const DetectionTable gt = ParseMotChallenge(
+      "1,1,50,200,40,120,1,1,1\n1,2,400,250,40,120,1,1,1\n", "gt.txt", TableRole::kGroundTruth);
+  const DetectionTable tracks = ParseMotChallenge(
+      "1,1,50,200,40,120,1\n1,2,400,250,40,120,1\n1,3,20,90,20,60,1\n", "res.txt",
+      TableRole::kTracks);
+  ScoreConfig config;
+  config.roi = RoiSource::kPolygon;
+  config.roi_polygon = {{0, 300}, {200, 300}, {200, 500}, {0, 500}};
+  const ClearMotResult r = Score(gt, tracks, config).all.clear;
+  EXPECT_EQ(r.num_gt, 1);
+  EXPECT_EQ(r.matches, 1);
+  EXPECT_EQ(r.false_positives, 0);
+  EXPECT_EQ(r.false_negatives, 0);
+}
+
+TEST(BuildEvalSequencesTest, MotChallengeVisibilityMakesTheObservableSet) {
+  // Object 1 fully hidden (visibility 0) in frame 2, 0.3 visible in frame 3;
+  // object 2 visible throughout. Tracks follow both in every frame. "all" scores
+  // 6 rows; "observable" ignores object 1 in frame 2 (0 is not above 0) and its
+  // track there: 5 rows, 5 matches, no FP. Above 0.5, frame 3's 0.3 goes too: 4.
+  const DetectionTable gt = ParseMotChallenge(
+      "1,1,0,0,10,10,1,1,1\n1,2,50,0,10,10,1,1,1\n"
+      "2,1,0,0,10,10,1,1,0\n2,2,50,0,10,10,1,1,0.9\n"
+      "3,1,0,0,10,10,1,1,0.3\n3,2,50,0,10,10,1,1,1\n",
+      "gt.txt", TableRole::kGroundTruth);
+  const DetectionTable tracks = ParseMotChallenge(
+      "1,1,0,0,10,10,1\n1,2,50,0,10,10,1\n2,1,0,0,10,10,1\n2,2,50,0,10,10,1\n"
+      "3,1,0,0,10,10,1\n3,2,50,0,10,10,1\n",
+      "res.txt", TableRole::kTracks);
+  ScoreConfig config;
+  ScoreReport report = Score(gt, tracks, config);
+  EXPECT_EQ(report.all.clear.num_gt, 6);
+  ASSERT_TRUE(report.observable.has_value());
+  EXPECT_EQ(report.observable->clear.num_gt, 5);
+  EXPECT_EQ(report.observable->clear.matches, 5);
+  EXPECT_EQ(report.observable->clear.false_positives, 0);
+  config.visibility_above = 0.5;
+  EXPECT_EQ(Score(gt, tracks, config).observable->clear.num_gt, 4);
 }
 
 TEST(BuildEvalSequencesTest, RoiColumnAndObservable) {

@@ -34,11 +34,11 @@ TEST(ScoreConfigTest, Rejections) {
               ThrowsMessage<InputError>(HasSubstr("--hota-zero-distance: -1 is out of range")));
   EXPECT_THAT([] { ScoreConfig{.min_returns = 0}.ValidateOrThrow(); },
               ThrowsMessage<InputError>(HasSubstr("--min-returns: 0 is out of range")));
-  const ScoreConfig two_vertices{.roi = RoiSource::kPolygon, .roi_polygon_m = {{0, 0}, {1, 1}}};
+  const ScoreConfig two_vertices{.roi = RoiSource::kPolygon, .roi_polygon = {{0, 0}, {1, 1}}};
   EXPECT_THAT(
       [&] { two_vertices.ValidateOrThrow(); },
       ThrowsMessage<InputError>(HasSubstr("--roi: 2 vertices; expected a polygon of at least 3")));
-  const ScoreConfig flat{.roi = RoiSource::kPolygon, .roi_polygon_m = {{0, 0}, {1, 1}, {2, 2}}};
+  const ScoreConfig flat{.roi = RoiSource::kPolygon, .roi_polygon = {{0, 0}, {1, 1}, {2, 2}}};
   EXPECT_THAT([&] { flat.ValidateOrThrow(); }, ThrowsMessage<InputError>(HasSubstr("zero area")));
   EXPECT_THAT([] { ScoreConfig{.ignore_classes = {"person"}}.ValidateOrThrow(); },
               ThrowsMessage<InputError>(HasSubstr("'person' is also in --classes")));
