@@ -98,7 +98,11 @@ void AddSweepCommand(CLI::App& app) {
     const SweepDir dir(args->out);
     PrepareSweepDir(plan, dir);
     if (args->slurm) {
-      const std::string job = SubmitToSlurm(plan, dir, args->slurm_options);
+      std::string job;
+      {
+        const SweepLock lock(dir);  // not while a local sweep runs these runs
+        job = SubmitToSlurm(plan, dir, args->slurm_options);
+      }
       if (job.empty()) {
         std::cout << "footfall: every run is done already\n";
       } else {

@@ -1,5 +1,9 @@
 #include "app/sweep_dir.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <iostream>
 
 #include "app/run.h"
@@ -58,6 +62,18 @@ void SweepDir::ClearLeftovers(const std::string& name) const {
     if (e.path().filename().string().starts_with(prefix)) fs::remove_all(e.path(), error);
   }
 }
+
+SweepLock::SweepLock(const SweepDir& dir)
+    : fd_(::open((dir.root() / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+  if (fd_ < 0 || ::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    if (fd_ >= 0) ::close(fd_);
+    throw InputError(dir.root().string() +
+                     ": another footfall sweep is running in this folder; expected one sweep "
+                     "per folder at a time");
+  }
+}
+
+SweepLock::~SweepLock() { ::close(fd_); }
 
 void PrepareSweepDir(const SweepPlan& plan, const SweepDir& dir) {
   std::error_code error;

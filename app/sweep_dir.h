@@ -42,6 +42,21 @@ class SweepDir {
   std::filesystem::path root_;
 };
 
+/// An exclusive lock on DIR/.lock while a sweep runs or submits in the folder,
+/// released by the kernel however the process ends: two sweeps never run the
+/// same runs at once.
+class SweepLock {
+ public:
+  /// @throws InputError when another sweep holds it.
+  explicit SweepLock(const SweepDir& dir);
+  ~SweepLock();
+  SweepLock(const SweepLock&) = delete;
+  SweepLock& operator=(const SweepLock&) = delete;
+
+ private:
+  int fd_;
+};
+
 /// Makes the folder and writes plan.json, or, when the folder holds a sweep
 /// already, checks that `plan` is the plan it began with (a restart).
 /// @throws InputError when the folder holds another sweep's plan, naming the

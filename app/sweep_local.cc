@@ -1,8 +1,6 @@
 #include "app/sweep_local.h"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,27 +22,6 @@ namespace footfall {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// An exclusive lock on DIR/.lock for the sweep's lifetime (released by the
-// kernel when the process ends, however it ends).
-class FolderLock {
- public:
-  explicit FolderLock(const std::filesystem::path& file)
-      : fd_(::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
-    if (fd_ < 0 || ::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      if (fd_ >= 0) ::close(fd_);
-      throw InputError(file.parent_path().string() +
-                       ": another footfall sweep is running in this folder; expected one "
-                       "sweep per folder at a time");
-    }
-  }
-  ~FolderLock() { ::close(fd_); }
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
-
- private:
-  int fd_;
-};
 
 // Blocks the signals the sweep waits for, for its lifetime, so that it can
 // wait for them (sigtimedwait) instead of handling them asynchronously.
@@ -128,7 +105,7 @@ class ProgressLine {
 
 SweepTally RunSweepLocally(const SweepPlan& plan, const SweepDir& dir,
                            const LocalSweepOptions& options) {
-  FolderLock lock(dir.root() / ".lock");
+  const SweepLock lock(dir);
   std::deque<const SweepRun*> pending;
   for (const SweepRun* r : dir.Unfinished(plan)) pending.push_back(r);
   SweepTally tally;
@@ -166,9 +143,14 @@ SweepTally RunSweepLocally(const SweepPlan& plan, const SweepDir& dir,
       if (it == running.end()) continue;
       const SweepRun* run = it->second;
       running.erase(it);
+      // A run stopped by one of the signals that stop a sweep (a Ctrl-C reaches
+      // the whole process group) was interrupted, not failed: it stays pending.
+      const bool stopped = WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT ||
+                                                   WTERMSIG(status) == SIGTERM ||
+                                                   WTERMSIG(status) == SIGHUP);
       if (dir.Done(run->name)) {
         ++tally.done;
-      } else if (!tally.interrupted) {
+      } else if (!tally.interrupted && !stopped) {
         ++tally.failed;
         // The task records its own errors; a crash or a kill leaves that to us.
         if (!std::filesystem::exists(dir.failure(run->name))) {
