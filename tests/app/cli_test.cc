@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "tests/app/run_footfall.h"
+#include "tests/run_footfall.h"
 
 namespace footfall {
 namespace {

@@ -15,7 +15,7 @@
 #include <sstream>
 #include <thread>
 
-#include "tests/app/run_footfall.h"
+#include "tests/run_footfall.h"
 
 namespace footfall {
 namespace {

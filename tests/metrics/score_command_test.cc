@@ -2,39 +2,19 @@
 // ($FOOTFALL_BIN, set by ctest) from the source tree.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "tests/run_footfall.h"
+
 namespace footfall {
 namespace {
 
 using ::testing::HasSubstr;
-
-struct CommandRun {
-  int exit_code{-1};
-  std::string out;  // stdout and stderr
-};
-
-CommandRun Footfall(const std::string& args) {
-  const char* bin = std::getenv("FOOTFALL_BIN");
-  EXPECT_NE(bin, nullptr) << "FOOTFALL_BIN is not set (run through ctest)";
-  if (!bin) return {};
-  CommandRun run;
-  FILE* pipe = popen((std::string(bin) + " " + args + " 2>&1").c_str(), "r");
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
 
 std::filesystem::path TempDir() {
   auto dir = std::filesystem::temp_directory_path() /
@@ -45,14 +25,14 @@ std::filesystem::path TempDir() {
 
 TEST(ScoreCommandTest, PrintsTableAndWritesJsonAndEvents) {
   const auto dir = TempDir();
-  const CommandRun run = Footfall(
+  const FootfallResult run = RunFootfall(
       "score tests/data/metrics/gt_small.csv "
       "tests/data/metrics/tracks_small.csv --json " +
       (dir / "m.json").string() + " --events " + (dir / "e.csv").string());
-  ASSERT_EQ(run.exit_code, 0) << run.out;
+  ASSERT_EQ(run.exit_code, 0) << run.output;
   // Derivation: tests/metrics/report_test.cc (MOTA 0.5 all, 0.6 observable).
-  EXPECT_THAT(run.out, HasSubstr("50.00 %"));
-  EXPECT_THAT(run.out, HasSubstr("60.00 %"));
+  EXPECT_THAT(run.output, HasSubstr("50.00 %"));
+  EXPECT_THAT(run.output, HasSubstr("60.00 %"));
   std::ifstream json_file(dir / "m.json");
   const nlohmann::json j = nlohmann::json::parse(json_file);
   EXPECT_DOUBLE_EQ(j["scores"]["all"]["clear_mot"]["mota"].get<double>(), 0.5);
@@ -74,59 +54,59 @@ TEST(ScoreCommandTest, OptionsChangeTheScores) {
   // Threshold 0.05 m: only the two 0 m pairs match (frame 1: 1-7; frame 2: 2-9),
   // TP 2 of 6; 2-9 is a switch? No: object 2 has no earlier match at 0.05 m, so
   // IDSW 0. FN 4, FP 3: MOTA = 1 - 7/6 = -1/6 = -16.67 %.
-  const CommandRun run = Footfall(
+  const FootfallResult run = RunFootfall(
       "score tests/data/metrics/gt_small.csv "
       "tests/data/metrics/tracks_small.csv --threshold 0.05");
-  ASSERT_EQ(run.exit_code, 0) << run.out;
-  EXPECT_THAT(run.out, HasSubstr("-16.67 %"));
-  const CommandRun mc = Footfall(
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("-16.67 %"));
+  const FootfallResult mc = RunFootfall(
       "score tests/data/metrics/gt_mot17.txt tests/data/metrics/res_mot17.txt "
       "--convention motchallenge");
-  ASSERT_EQ(mc.exit_code, 0) << mc.out;
+  ASSERT_EQ(mc.exit_code, 0) << mc.output;
   // Frame 1: 11 on the pedestrian (IoU 1), 12 on the static person: removed.
   // Frame 2: 11 box (2,0,10,12) against (2,0,10,10): IoU 100/120. TP 2, MOTA 1,
   // MOTP = (1 + 100/120)/2 = 0.9167 (IoU).
-  EXPECT_THAT(mc.out, HasSubstr("100.00 %"));
-  EXPECT_THAT(mc.out, HasSubstr("0.9167 (IoU)"));
-  EXPECT_THAT(mc.out, HasSubstr("motchallenge"));
+  EXPECT_THAT(mc.output, HasSubstr("100.00 %"));
+  EXPECT_THAT(mc.output, HasSubstr("0.9167 (IoU)"));
+  EXPECT_THAT(mc.output, HasSubstr("motchallenge"));
 }
 
 TEST(ScoreCommandTest, PointLabels) {
   // 1 TP, 1 FN, 1 FP, 1 TN: R = P = F1 = 1/2.
-  const CommandRun run = Footfall(
+  const FootfallResult run = RunFootfall(
       "score tests/data/metrics/gt_small.csv "
       "tests/data/metrics/tracks_small.csv --points "
       "tests/data/metrics/points_small.csv");
-  ASSERT_EQ(run.exit_code, 0) << run.out;
-  EXPECT_THAT(run.out, HasSubstr("moving points (4 returns)"));
-  EXPECT_THAT(run.out, HasSubstr("50.00 %"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("moving points (4 returns)"));
+  EXPECT_THAT(run.output, HasSubstr("50.00 %"));
 }
 
 TEST(ScoreCommandTest, BadInputExitsTwoWithLocatedMessage) {
-  CommandRun run =
-      Footfall("score tests/data/metrics/gt_small.csv tests/data/metrics/tracks_bad_value.csv");
+  FootfallResult run =
+      RunFootfall("score tests/data/metrics/gt_small.csv tests/data/metrics/tracks_bad_value.csv");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_THAT(run.out, HasSubstr("footfall: error: tests/data/metrics/tracks_bad_value.csv:3: "
+  EXPECT_THAT(run.output, HasSubstr("footfall: error: tests/data/metrics/tracks_bad_value.csv:3: "
                                  "x_m: 'abc' is not a number; expected a finite number in metres"));
-  run = Footfall(
+  run = RunFootfall(
       "score tests/data/metrics/gt_small.csv tests/data/metrics/tracks_small.csv "
       "--threshold -1");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_THAT(run.out, HasSubstr("--threshold: -1 is out of range"));
-  run = Footfall(
+  EXPECT_THAT(run.output, HasSubstr("--threshold: -1 is out of range"));
+  run = RunFootfall(
       "score tests/data/metrics/gt_small.csv tests/data/metrics/tracks_small.csv "
       "--convention trackeval");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_THAT(run.out, HasSubstr("--convention: 'trackeval' is not known"));
-  run = Footfall("score tests/data/metrics/gt_small.csv tests/data/metrics/res_mot17.txt");
+  EXPECT_THAT(run.output, HasSubstr("--convention: 'trackeval' is not known"));
+  run = RunFootfall("score tests/data/metrics/gt_small.csv tests/data/metrics/res_mot17.txt");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_THAT(run.out, HasSubstr("expected both files in one format"));
-  run = Footfall("score tests/data/metrics/gt_small.csv tests/data/metrics/missing.csv");
+  EXPECT_THAT(run.output, HasSubstr("expected both files in one format"));
+  run = RunFootfall("score tests/data/metrics/gt_small.csv tests/data/metrics/missing.csv");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_THAT(run.out, HasSubstr("missing.csv: cannot open for reading"));
+  EXPECT_THAT(run.output, HasSubstr("missing.csv: cannot open for reading"));
   // A failed run writes no JSON.
   const auto dir = TempDir();
-  run = Footfall(
+  run = RunFootfall(
       "score tests/data/metrics/gt_small.csv tests/data/metrics/tracks_bad_value.csv "
       "--json " +
       (dir / "m.json").string());
