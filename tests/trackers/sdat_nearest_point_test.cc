@@ -84,19 +84,7 @@ TEST(NearestPointDetectorTest, SyntheticSceneLabels) {
   for (const LaserSweep& s : sweeps) {
     for (LabelledSweep& l : detector.Add(s)) out.push_back(std::move(l));
   }
-  int n[4] = {0, 0, 0, 0}, moving[4] = {0, 0, 0, 0};  // wall, fence, person, car
-  for (const LabelledSweep& l : out) {
-    if (l.sweep.index < 10 || l.sweep.index >= 30) continue;
-    for (std::size_t i = 0; i < l.sweep.returns.size(); ++i) {
-      const LaserReturn& r = l.sweep.returns[i];
-      if (r.range_m > 30.0) continue;
-      const int kind = r.label.kind == HitKind::kPerson    ? 2
-                       : r.label.kind == HitKind::kVehicle ? 3
-                                                           : r.label.id - 1;
-      ++n[kind];
-      moving[kind] += l.moving[i];
-    }
-  }
+  const auto [n, moving] = testing::SdatScene::CountByKind(out, 10, 30);  // wall, fence, person, car
   ASSERT_GT(n[0], 1000);
   ASSERT_GT(n[1], 100);
   ASSERT_GT(n[2], 500);

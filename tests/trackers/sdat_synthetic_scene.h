@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "sensors/stream/laser_return.h"
+#include "trackers/sdat/labelled_sweep.h"
 
 namespace footfall::testing {
 
@@ -51,6 +52,29 @@ struct SdatScene {
   }
 
   /// Sweeps 0 .. n - 1.
+  /// Returns within 30 m of sweeps [first, last) of a detector's output, and how
+  /// many of them it labelled moving, per kind: wall, fence, person, car.
+  struct KindCounts {
+    int n[4] = {0, 0, 0, 0};
+    int moving[4] = {0, 0, 0, 0};
+  };
+  static KindCounts CountByKind(const std::vector<LabelledSweep>& out, int first, int last) {
+    KindCounts c;
+    for (const LabelledSweep& l : out) {
+      if (l.sweep.index < first || l.sweep.index >= last) continue;
+      for (std::size_t i = 0; i < l.sweep.returns.size(); ++i) {
+        const LaserReturn& r = l.sweep.returns[i];
+        if (r.range_m > 30.0) continue;
+        const int kind = r.label.kind == HitKind::kPerson    ? 2
+                         : r.label.kind == HitKind::kVehicle ? 3
+                                                             : r.label.id - 1;
+        ++c.n[kind];
+        c.moving[kind] += l.moving[i];
+      }
+    }
+    return c;
+  }
+
   static std::vector<LaserSweep> Sweeps(int n, bool with_car = true) {
     std::mt19937_64 noise(7);
     std::vector<LaserSweep> sweeps;
