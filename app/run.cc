@@ -40,7 +40,11 @@ std::string ScoreRun(const std::filesystem::path& dir) {
   const DetectionTable tracks = ReadDetections(dir / "tracks.csv", TableRole::kTracks);
   ScoreConfig config;
   config.roi = RoiSource::kGtColumn;
-  const ScoreReport report = Score(gt, tracks, config);
+  ScoreReport report = Score(gt, tracks, config);
+  // Named within the run folder: the staging folder they were read from is gone
+  // once the run is published.
+  report.gt_path = "gt.csv";
+  report.tracks_path = "tracks.csv";
   AtomicFile out(dir / "metrics.json");
   out.stream() << ScoreReportJson(report);
   out.Commit();
@@ -85,12 +89,14 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   LaserRecording lasers(scenario, out.staging());
   RunTracker tracker(scenario);
   std::vector<std::unique_ptr<CameraRecorder>> cameras;
+  std::vector<std::string> camera_names;  // of cameras[i]
   std::vector<std::string> count_columns = lasers.count_columns();
   for (const SensorSpec& spec : scenario.sensors) {
     if (spec.type != "camera") continue;
     cameras.push_back(std::make_unique<CameraRecorder>(
         scenario.scene, spec.camera, spec.pose.ToIsometry() * CameraFromSensorFrame(), spec.name,
         scenario.seed, out.staging()));
+    camera_names.push_back(spec.name);
     count_columns.push_back("pixels_" + spec.name);
   }
   std::vector<std::map<int, int>> pixels(cameras.size());
@@ -110,6 +116,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
       CameraRecorder& camera = *cameras[c];
       while (camera.FrameTime(camera.frames()) <= t_s) {
         camera.Frame(world, camera.FrameTime(camera.frames()));
+        tracker.FeedImage(camera_names[c], camera.latest().image);
         pixels[c].clear();
         for (const PersonInImage& p : camera.latest().persons) pixels[c][p.id] = p.pixels;
       }

@@ -5,6 +5,8 @@
 
 #include "base/atomic_file.h"
 #include "base/random.h"
+#include "render/camera_config.h"
+#include "trackers/cui/cui_fusion_tracker.h"
 #include "trackers/cui/cui_laser_tracker.h"
 #include "trackers/sdat/sdat_tracker.h"
 #include "trackers/tracks.h"
@@ -18,6 +20,15 @@ RunTracker::RunTracker(const Scenario& scenario) {
                                           DeriveRng(scenario.seed, "tracker/sdat")());
   } else if (scenario.tracker.type == "cui_laser") {
     cui_ = std::make_unique<CuiLaserTracker>(scenario.tracker.cui_laser);
+  } else if (scenario.tracker.type == "cui_fusion") {
+    // TrackerInputs gives it exactly one camera.
+    for (int i : TrackerInputs(scenario)) {
+      const SensorSpec& spec = scenario.sensors[i];
+      if (spec.type != "camera") continue;
+      fusion_ = std::make_unique<CuiFusionTracker>(
+          scenario.tracker.cui_laser, scenario.tracker.cui_fusion,
+          MakeCameraCalibration(spec.camera, spec.pose.ToIsometry()));
+    }
   }
 }
 
@@ -29,20 +40,29 @@ void RunTracker::Feed(const LaserOutput& out) {
       if (inputs_.contains(sweep.sensor_name)) sdat_->AddSweep(sweep);
     }
   }
-  if (cui_) {
-    // Several scanners interleaved in time, as the tracker wants them.
+  if (cui_ || fusion_) {
+    // Several scanners interleaved in time, as the trackers want them.
     std::vector<const LaserScan*> scans;
     for (const LaserScan& scan : out.scans) {
       if (inputs_.contains(scan.sensor_name)) scans.push_back(&scan);
     }
     std::stable_sort(scans.begin(), scans.end(),
                      [](const LaserScan* a, const LaserScan* b) { return a->t_end_s < b->t_end_s; });
-    for (const LaserScan* scan : scans) cui_->AddScan(*scan);
+    for (const LaserScan* scan : scans) {
+      if (cui_) cui_->AddScan(*scan);
+      if (fusion_) fusion_->AddScan(*scan);
+    }
   }
 }
 
+void RunTracker::FeedImage(const std::string& camera, const CameraImage& image) {
+  if (fusion_ && inputs_.contains(camera)) fusion_->AddImage(image);
+}
+
 int RunTracker::Finish(const Scenario& scenario, const std::filesystem::path& dir) {
-  const std::vector<Track> tracks = sdat_ ? sdat_->Finish() : cui_->Finish();
+  const std::vector<Track> tracks = sdat_  ? sdat_->Finish()
+                                    : cui_ ? cui_->Finish()
+                                           : fusion_->Finish();
   AtomicFile file(dir / "tracks.csv");
   WriteTracksCsv(file.stream(), tracks, scenario.evaluation.rate_hz, scenario.duration_s);
   file.Commit();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "base/polygon.h"
 
@@ -20,18 +21,34 @@ void SensorSpec::Serialize(Archive& a) {
 }
 
 void TrackerSpec::Serialize(Archive& a) {
-  a.VisitChoice("type", &type, {"none", "sdat", "cui_laser"});
+  a.VisitChoice("type", &type, {"none", "sdat", "cui_laser", "cui_fusion"});
   a.Visit("sensors", &sensors);
   if (type == "sdat") sdat.Serialize(a);
-  if (type == "cui_laser") cui_laser.Serialize(a);
+  if (type == "cui_laser" || type == "cui_fusion") cui_laser.Serialize(a);
+  if (type == "cui_fusion") cui_fusion.Serialize(a);
+}
+
+namespace {
+
+// The sensor types a tracker reads.
+std::vector<std::string> InputTypes(const std::string& tracker_type) {
+  if (tracker_type == "sdat") return {"hdl64e"};
+  if (tracker_type == "cui_fusion") return {"lda", "camera"};
+  return {"lda"};
 }
 
 // The sensors `tracker` reads, by index in `sensors`; FailAt when a name is
-// unknown, of the wrong type, or SDAT does not get exactly one HDL-64E.
+// unknown, of the wrong type, SDAT does not get exactly one HDL-64E, or the
+// fusion not one camera and an LD-A.
 std::vector<int> TrackerInputs(const TrackerSpec& tracker, const std::vector<SensorSpec>& sensors,
                                Archive* a) {
   if (tracker.type == "none") return {};
-  const std::string wanted = tracker.type == "sdat" ? "hdl64e" : "lda";
+  const std::vector<std::string> types = InputTypes(tracker.type);
+  const auto wanted_type = [&](const std::string& type) {
+    return std::find(types.begin(), types.end(), type) != types.end();
+  };
+  std::string wanted = types.front();
+  for (std::size_t i = 1; i < types.size(); ++i) wanted += " and " + types[i];
   std::vector<int> inputs;
   std::istringstream names(tracker.sensors);
   std::string name;
@@ -44,7 +61,7 @@ std::vector<int> TrackerInputs(const TrackerSpec& tracker, const std::vector<Sen
       if (a) a->FailAt("tracker", "tracker.sensors names '" + name + "', which is not a sensor");
       continue;
     }
-    if (it->type != wanted) {
+    if (!wanted_type(it->type)) {
       if (a) {
         a->FailAt("tracker", "tracker.sensors: '" + name + "' is a " + it->type + "; a " +
                                  tracker.type + " tracker reads " + wanted + " sensors");
@@ -54,12 +71,24 @@ std::vector<int> TrackerInputs(const TrackerSpec& tracker, const std::vector<Sen
     inputs.push_back(static_cast<int>(it - sensors.begin()));
   }
   if (!named) {
+    bool camera = false;
     for (std::size_t i = 0; i < sensors.size(); ++i) {
-      if (sensors[i].type == wanted) inputs.push_back(static_cast<int>(i));
+      if (!wanted_type(sensors[i].type)) continue;
+      // The fusion reads one camera: the first.
+      if (sensors[i].type == "camera" && std::exchange(camera, true)) continue;
+      inputs.push_back(static_cast<int>(i));
     }
   }
-  if (a && inputs.empty()) {
-    a->FailAt("tracker", "a " + tracker.type + " tracker needs a sensor of type " + wanted);
+  for (const std::string& type : types) {
+    const auto n = std::count_if(inputs.begin(), inputs.end(),
+                                 [&](int i) { return sensors[i].type == type; });
+    if (a && n == 0) {
+      a->FailAt("tracker", "a " + tracker.type + " tracker needs a sensor of type " + type);
+    }
+    if (a && type == "camera" && n > 1) {
+      a->FailAt("tracker", "a cui_fusion tracker reads exactly one camera (name one in "
+                           "tracker.sensors)");
+    }
   }
   if (a && tracker.type == "sdat" && inputs.size() != 1) {
     a->FailAt("tracker", "an sdat tracker reads exactly one hdl64e sensor (name it in "
@@ -67,6 +96,8 @@ std::vector<int> TrackerInputs(const TrackerSpec& tracker, const std::vector<Sen
   }
   return inputs;
 }
+
+}  // namespace
 
 std::vector<int> TrackerInputs(const Scenario& scenario) {
   return TrackerInputs(scenario.tracker, scenario.sensors, nullptr);

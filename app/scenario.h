@@ -16,6 +16,7 @@
 #include "sim/crowd_config.h"
 #include "sim/gait.h"
 #include "sim/scene.h"
+#include "trackers/cui/cui_fusion_config.h"
 #include "trackers/cui/cui_laser_config.h"
 #include "trackers/sdat/sdat_config.h"
 
@@ -50,12 +51,15 @@ struct SensorSpec {
 /// `footfall run`, on which sensors, with its own keys beside (docs/sdat.md,
 /// docs/cui.md). `none` runs no tracker.
 struct TrackerSpec {
-  std::string type{"none"};  ///< none, sdat (HDL-64E) or cui_laser (LD-A)
+  /// none, sdat (HDL-64E), cui_laser (LD-A) or cui_fusion (LD-A and one camera).
+  std::string type{"none"};
   /// Names of the sensors it reads, separated by spaces; empty: every sensor of
-  /// its input type (SDAT: exactly one HDL-64E).
+  /// its input type (SDAT: exactly one HDL-64E; cui_fusion: every LD-A and the
+  /// first camera).
   std::string sensors;
   SdatConfig sdat;           ///< Read and written when type is sdat.
-  CuiLaserConfig cui_laser;  ///< Read and written when type is cui_laser.
+  CuiLaserConfig cui_laser;  ///< Read and written when type is cui_laser or cui_fusion.
+  CuiFusionConfig cui_fusion;  ///< Read and written when type is cui_fusion.
   void Serialize(Archive& a);
 };
 

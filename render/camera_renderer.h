@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "render/body_ellipse.h"
+#include "sensors/stream/body_ellipse.h"
 #include "render/camera_config.h"
 #include "sensors/stream/camera.h"
 #include "sensors/stream/laser_return.h"

@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "render/body_ellipse.h"
+#include "sensors/stream/body_ellipse.h"
 #include "sensors/stream/camera.h"
 
 namespace footfall::overlay {

@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "render/body_ellipse.h"
+#include "sensors/stream/body_ellipse.h"
 #include "render/camera_renderer.h"
 #include "render/overlay.h"
 

@@ -95,5 +95,7 @@ sensors:
      record: false}
   - {name: west, type: lda, pose: {position_m: [1.0, 4.7, 0.16], yaw_deg: 30},
      record: false, phase_s: 0.0125}
-# The laser-only tracker of Cui et al. on both scanners, scored into metrics.json.
+# The laser-only tracker of Cui et al. on both scanners, scored into metrics.json;
+# `--set tracker.type=cui_fusion` runs their laser + vision fusion on both scanners and
+# the booth camera instead (docs/cui.md).
 tracker: {type: cui_laser}

@@ -1,4 +1,4 @@
-#include "render/body_ellipse.h"
+#include "sensors/stream/body_ellipse.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,18 +1,20 @@
-#include "render/body_ellipse.h"
+#include "sensors/stream/body_ellipse.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "base/pose_config.h"
-#include "render/camera_config.h"
 
 namespace footfall {
 namespace {
 
 CameraCalibration Camera(double pitch_deg, double z_m) {
-  return MakeCameraCalibration(
-      CameraConfig{}, PoseConfig{.position_m = {0, 0, z_m}, .pitch_deg = pitch_deg}.ToIsometry());
+  // The default intrinsics (640 x 480, f = 347.7 px) at a sensor pose.
+  CameraCalibration c;
+  c.X_WC = PoseConfig{.position_m = {0, 0, z_m}, .pitch_deg = pitch_deg}.ToIsometry() *
+           CameraFromSensorFrame();
+  return c;
 }
 
 TEST(BodyEllipseTest, UprightPersonInFrontOfALevelCamera) {

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include "trackers/cui/foot_candidates.h"
 
 namespace footfall {
 
-CuiLaserTracker::CuiLaserTracker(const CuiLaserConfig& config) : config_(config), seeds_(config) {}
+CuiLaserTracker::CuiLaserTracker(const CuiLaserConfig& config, FrameListener on_frame)
+    : config_(config), on_frame_(std::move(on_frame)), seeds_(config) {}
 
 void CuiLaserTracker::AddScan(const LaserScan& scan) {
   // Frame k holds the scans that ended in ((k - 1) / rate, k / rate]; the
@@ -87,6 +89,16 @@ void CuiLaserTracker::ProcessFrame(std::int64_t k, std::vector<Eigen::Vector2d> 
   for (const WalkingTrack& track : live_) live_mid.push_back(track.position_W());
   for (const Seed& seed : seeds_.AddFrame(t_s, std::move(free_feet), live_mid)) {
     live_.emplace_back(next_id_++, seed, config_);
+  }
+  if (on_frame_) {
+    LaserFrame frame{.t_s = t_s, .live = {}};
+    for (const WalkingTrack& track : live_) {
+      frame.live.push_back({.id = track.id(),
+                            .p_W = track.position_W(),
+                            .v_W = track.velocity_W(),
+                            .last_seen_s = track.last_seen_s()});
+    }
+    on_frame_(frame);
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -15,6 +16,21 @@
 #include "trackers/tracks.h"
 
 namespace footfall {
+
+/// One live trajectory of the laser subsystem at the end of a frame: what the
+/// fusion (CuiFusionTracker) reads as the "laser tracking result" X_L.
+struct LaserTrajectoryState {
+  int id{0};                              ///< The trajectory's Track id.
+  Eigen::Vector2d p_W{0.0, 0.0};          ///< Filtered feet midpoint.
+  Eigen::Vector2d v_W{0.0, 0.0};          ///< Its velocity, m/s.
+  double last_seen_s{0.0};                ///< Last frame with an associated foot.
+};
+
+/// The live trajectories after frame `t_s`, in order of id.
+struct LaserFrame {
+  double t_s{0.0};
+  std::vector<LaserTrajectoryState> live;
+};
 
 /// The laser-only people tracker of Cui, Zha, Zhao and Shibasaki (IROS 2005,
 /// Sec. III; the baseline that their laser + vision fusion improves on), fed
@@ -47,7 +63,11 @@ namespace footfall {
 /// their samples. Deterministic: the same scans give the same tracks.
 class CuiLaserTracker {
  public:
-  explicit CuiLaserTracker(const CuiLaserConfig& config);
+  /// Called after every processed frame (including the empty frames of a
+  /// gap), in frame order; may be empty.
+  using FrameListener = std::function<void(const LaserFrame&)>;
+
+  explicit CuiLaserTracker(const CuiLaserConfig& config, FrameListener on_frame = {});
   CuiLaserTracker(const CuiLaserTracker&) = delete;
   CuiLaserTracker& operator=(const CuiLaserTracker&) = delete;
 
@@ -64,6 +84,7 @@ class CuiLaserTracker {
   void ProcessFrame(std::int64_t k, std::vector<Eigen::Vector2d> points_W);
 
   CuiLaserConfig config_;
+  FrameListener on_frame_;
   std::map<int, ScannerBackground> backgrounds_;  ///< by sensor_id
   SeedFinder seeds_;
   MatchingWorkspace matching_;

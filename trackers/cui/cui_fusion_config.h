@@ -1,0 +1,87 @@
+#pragma once
+
+#include "base/archive.h"
+
+namespace footfall {
+
+/// Parameters of the vision subsystem (Sec. IV) and the Bayesian fusion
+/// (Sec. V) of Cui, Zha, Zhao and Shibasaki, "Tracking multiple people using
+/// laser and vision", IROS 2005. The laser subsystem keeps its own
+/// CuiLaserConfig; in a scenario both sets of keys sit side by side under
+/// `tracker:` (docs/cui.md). Values the paper gives are marked "paper"; the
+/// others it leaves open and are footfall's choices, each with its reason.
+struct CuiFusionConfig {
+  // --- Body region (Sec. IV.A) ----------------------------------------------------
+  /// Paper: "a human is with average height (e.g. 170cm) and width (e.g. 50cm),
+  /// and always stands vertically upward on the ground"; the body ellipse
+  /// follows from the feet position (sensors/stream/body_ellipse.h). @pre > 0
+  double body_height_m{1.70};
+  double body_width_m{0.50};  ///< @pre > 0
+  /// A body ellipse is used (for an appearance model or a mean-shift step)
+  /// only when at least this fraction of its bounding box lies inside the
+  /// image. Chosen: 0.8; a body cut by the image border gives a histogram of
+  /// what is left of it, and mean-shift then slides inwards. @pre in (0, 1]
+  double min_ellipse_in_image{0.8};
+  /// ... and when its height is at least this many pixels. Chosen: 40 px (12
+  /// px wide). Smaller bodies are a handful of pixels, mostly floor: on
+  /// exhibition_hall a 24 px region gave a one-bin model of the floor, which
+  /// then matched the empty floor with P_M = 1 and ran off as a ghost; 40 px
+  /// raised the fusion's MOTA there from 0.57 to 0.63 (docs/cui.md). @pre >= 2
+  double min_ellipse_height_px{40.0};
+
+  // --- Appearance and matching (Sec. IV.B) -------------------------------------------
+  /// Paper: P_M = exp(-lambda D^2) with D the Bhattacharyya distance, "we
+  /// assign it with 10". @pre > 0
+  double matching_lambda{10.0};
+  /// Paper: a matching result is accepted when P_M exceeds a threshold; its
+  /// Situation II quotes "threshold 0.7". Used to re-link a new laser
+  /// trajectory to an object whose trajectory broke. @pre in (0, 1)
+  double match_min_score{0.7};
+  /// Mean-shift iterations (Comaniciu et al. 2003) stop after this many or
+  /// when the ellipse centre moves less than mean_shift_epsilon_px. Chosen: 20
+  /// and 0.5 px, Comaniciu's own figures (they report 4-5 iterations on
+  /// average). @pre >= 1
+  int mean_shift_max_iterations{20};
+  double mean_shift_epsilon_px{0.5};  ///< @pre > 0
+
+  // --- Fusion (Sec. V) ---------------------------------------------------------------
+  /// Paper: the noise intensity of a source of confidence P is delta = -ln P
+  /// (times a constant that cancels); the prediction and the laser result get
+  /// the constant confidence 0.8, the vision result P_V = P_M. @pre in (0, 1)
+  double prediction_confidence{0.8};
+  double laser_confidence{0.8};  ///< @pre in (0, 1)
+  /// Paper: after fusion, the laser result's confidence is
+  /// P_L = exp(-|X_L - X*|^2 / (2 sigma^2)); sigma is not given. Chosen: 0.3 m,
+  /// the spread between a laser feet midpoint and a vision body centre of one
+  /// person (the laser sees the feet, one step apart; mean-shift the torso).
+  /// @pre > 0
+  double laser_confidence_sigma_m{0.3};
+  /// Paper: the result is accepted when P* = P_L + P_V - P_L P_V exceeds 0.7;
+  /// otherwise the object turns inactive. @pre in (0, 1)
+  double accept_confidence{0.7};
+  /// Paper: an object inactive for longer than 1.5 s is dead. @pre > 0
+  double inactive_timeout_s{1.5};
+  /// Correcting laser errors (paper, Situation II: when laser and vision
+  /// conflict and vision is confident, "we will trust visual tracking result
+  /// more"): when after fusion P_L falls below this while P_V >= match_min_score,
+  /// the laser trajectory is unlinked from the object, whose state is then
+  /// corrected by vision alone, and the laser trajectory is matched again like
+  /// a new one. Chosen: 0.5, i.e. the laser result lies more than 1.18 sigma
+  /// (35 cm) from the fused position. @pre in (0, 1)
+  double laser_conflict_confidence{0.5};
+  /// A new (or unlinked) laser trajectory is matched only against objects
+  /// without a laser trajectory whose current estimate lies within this
+  /// distance of it (the paper matches by appearance alone; without a bound
+  /// two people in alike clothes at opposite ends of the hall would be
+  /// joined). Chosen: 1.5 m, an inactive object's constant-velocity drift over
+  /// its 1.5 s of life at a stroll. @pre > 0
+  double relink_gate_m{1.5};
+  /// A mean-shift match is accepted only when it converges within this
+  /// distance (on the ground) of the laser trajectory it is matched for.
+  /// Chosen: 0.5 m; farther, mean-shift has slid onto someone else. @pre > 0
+  double relink_max_offset_m{0.5};
+
+  void Serialize(Archive& a);
+};
+
+}  // namespace footfall

@@ -1,0 +1,205 @@
+#include "trackers/cui/cui_fusion_tracker.h"
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <utility>
+
+#include "base/input_error.h"
+#include "trackers/cui/body_region.h"
+#include "trackers/cui/mean_shift.h"
+
+namespace footfall {
+
+namespace {
+
+// Camera frames and laser frames fall on the same instants (k / 15 and
+// 2k / 30 s) up to rounding; this much counts as the same time.
+constexpr double kSameTimeS = 1e-6;
+
+}  // namespace
+
+CuiFusionTracker::CuiFusionTracker(const CuiLaserConfig& laser, const CuiFusionConfig& fusion,
+                                   const CameraCalibration& camera)
+    : config_(fusion),
+      camera_(camera),
+      laser_(laser, [this](const LaserFrame& frame) { laser_frames_.push_back(frame); }) {}
+
+void CuiFusionTracker::AddScan(const LaserScan& scan) {
+  laser_.AddScan(scan);
+  ProcessReadyImages(false);
+}
+
+void CuiFusionTracker::AddImage(CameraImage image) {
+  if (image.width_px != camera_.intrinsics.width_px ||
+      image.height_px != camera_.intrinsics.height_px) {
+    throw InputError("camera '" + image.camera + "' frame " + std::to_string(image.frame) + ": " +
+                     std::to_string(image.width_px) + "x" + std::to_string(image.height_px) +
+                     " pixels; expected the calibration's " +
+                     std::to_string(camera_.intrinsics.width_px) + "x" +
+                     std::to_string(camera_.intrinsics.height_px));
+  }
+  if (last_image_s_ && !(image.t_s > *last_image_s_)) {
+    throw InputError("camera '" + image.camera + "' frame " + std::to_string(image.frame) +
+                     ": time " + std::to_string(image.t_s) +
+                     " s does not follow the previous frame's " + std::to_string(*last_image_s_) +
+                     " s; expected increasing times");
+  }
+  last_image_s_ = image.t_s;
+  images_.push_back(std::move(image));
+  ProcessReadyImages(false);
+}
+
+std::vector<Track> CuiFusionTracker::Finish() {
+  laser_.Finish();
+  ProcessReadyImages(true);
+  for (Object& o : objects_) finished_.push_back(std::move(o.track));
+  objects_.clear();
+  std::erase_if(finished_, [](const Track& t) { return t.samples.empty(); });
+  std::sort(finished_.begin(), finished_.end(),
+            [](const Track& a, const Track& b) { return a.id < b.id; });
+  return std::move(finished_);
+}
+
+void CuiFusionTracker::ProcessReadyImages(bool finishing) {
+  while (!images_.empty()) {
+    const double t_s = images_.front().t_s;
+    // The laser subsystem may still process a frame at or before t.
+    if (!finishing && (laser_frames_.empty() || laser_frames_.back().t_s < t_s - kSameTimeS)) {
+      return;
+    }
+    // The newest laser frame at or before t; older ones are no longer needed.
+    while (laser_frames_.size() > 1 && laser_frames_[1].t_s <= t_s + kSameTimeS) {
+      laser_frames_.pop_front();
+    }
+    const bool usable = !laser_frames_.empty() && laser_frames_.front().t_s <= t_s + kSameTimeS;
+    Step(images_.front(), usable ? laser_frames_.front() : LaserFrame{.t_s = t_s, .live = {}});
+    images_.pop_front();
+  }
+}
+
+void CuiFusionTracker::Step(const CameraImage& image, const LaserFrame& laser) {
+  const double t_s = image.t_s;
+  if (last_step_s_) step_period_s_ = t_s - *last_step_s_;
+  std::map<int, const LaserTrajectoryState*> live;
+  for (const LaserTrajectoryState& s : laser.live) live[s.id] = &s;
+  // A laser trajectory observes its object when it associated a foot since
+  // the previous step; its position is moved on from the laser frame to t.
+  const auto laser_at_t = [&](const LaserTrajectoryState& s) -> std::optional<Eigen::Vector2d> {
+    if (last_step_s_ && s.last_seen_s <= *last_step_s_ + kSameTimeS) return std::nullopt;
+    return s.p_W + s.v_W * (t_s - laser.t_s);
+  };
+
+  for (Object& o : objects_) {
+    o.filter.Predict();
+    if (o.laser_id != 0 && !live.contains(o.laser_id)) o.laser_id = 0;  // it broke
+
+    const std::optional<Eigen::Vector2d> laser_W =
+        o.laser_id != 0 ? laser_at_t(*live.at(o.laser_id)) : std::nullopt;
+    std::optional<MeanShiftResult> vision;
+    if (o.model) vision = MeanShiftTrack(image, camera_, *o.model, o.filter.position_W(), config_);
+    // A zero score is no observation at all (an infinite noise intensity).
+    if (vision && !(vision->score > 0)) vision.reset();
+    const std::optional<Eigen::Vector2d> vision_W =
+        vision ? std::optional(vision->ground_W) : std::nullopt;
+    const double score = vision ? vision->score : 0.0;
+    FusionConfidence c = o.filter.Correct(laser_W, vision_W, score);
+    if (laser_W && vision_W && c.laser < config_.laser_conflict_confidence &&
+        c.vision >= config_.match_min_score) {
+      o.laser_id = 0;
+      ++conflicts_;
+      c = o.filter.Correct(std::nullopt, vision_W, score);
+    }
+    if (!o.model && laser_W) {
+      if (const auto region = UsableBodyRegion(camera_, *laser_W, config_)) {
+        o.model = ComputeColourHistogram(image, *region);
+      }
+    }
+    if (c.overall > config_.accept_confidence) {
+      o.active = true;
+      o.track.samples.push_back({.t_s = t_s, .p_W = o.filter.position_W()});
+    } else if (o.active) {
+      o.active = false;
+      o.inactive_since_s = t_s;
+    }
+  }
+  // The dead leave (ids stay in order of birth).
+  std::vector<Object> alive;
+  for (Object& o : objects_) {
+    if (!o.active && t_s - o.inactive_since_s > config_.inactive_timeout_s) {
+      finished_.push_back(std::move(o.track));
+    } else {
+      alive.push_back(std::move(o));
+    }
+  }
+  objects_ = std::move(alive);
+
+  LinkLaserTrajectories(image, laser, t_s);
+  last_step_s_ = t_s;
+}
+
+void CuiFusionTracker::LinkLaserTrajectories(const CameraImage& image, const LaserFrame& laser,
+                                             double t_s) {
+  std::vector<const LaserTrajectoryState*> free;
+  for (const LaserTrajectoryState& s : laser.live) {
+    const bool held = std::any_of(objects_.begin(), objects_.end(),
+                                  [&](const Object& o) { return o.laser_id == s.id; });
+    if (!held) free.push_back(&s);
+  }
+  const auto position_at_t = [&](const LaserTrajectoryState& s) -> Eigen::Vector2d {
+    return s.p_W + s.v_W * (t_s - laser.t_s);
+  };
+  // Every acceptable (trajectory, object) match, best first.
+  struct Match {
+    double score;
+    std::size_t trajectory, object;
+  };
+  std::vector<Match> matches;
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    const Eigen::Vector2d p_W = position_at_t(*free[i]);
+    for (std::size_t j = 0; j < objects_.size(); ++j) {
+      const Object& o = objects_[j];
+      if (o.laser_id != 0 || !o.model) continue;
+      if ((o.filter.position_W() - p_W).norm() > config_.relink_gate_m) continue;
+      const std::optional<MeanShiftResult> m =
+          MeanShiftTrack(image, camera_, *o.model, p_W, config_);
+      if (!m || m->score < config_.match_min_score) continue;
+      if ((m->ground_W - p_W).norm() > config_.relink_max_offset_m) continue;
+      matches.push_back({m->score, i, j});
+    }
+  }
+  // Ties by trajectory, then object order: deterministic.
+  std::stable_sort(matches.begin(), matches.end(),
+                   [](const Match& a, const Match& b) { return a.score > b.score; });
+  std::vector<char> linked(free.size(), 0);
+  for (const Match& m : matches) {
+    Object& o = objects_[m.object];
+    if (linked[m.trajectory] || o.laser_id != 0) continue;
+    o.laser_id = free[m.trajectory]->id;
+    linked[m.trajectory] = 1;
+    ++relinks_;
+  }
+  // Laser trajectories that joined no one are new people (Fig. 1: "Link to an
+  // existing object" or "Create a new object"), also those just unlinked for a
+  // conflict: they are someone, and vision has just said it is not this object.
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    const LaserTrajectoryState& s = *free[i];
+    if (linked[i]) continue;
+    const Eigen::Vector2d p_W = position_at_t(s);
+    const Eigen::Vector2d v_per_step =
+        step_period_s_ > 0 ? Eigen::Vector2d(s.v_W * step_period_s_) : Eigen::Vector2d(0.0, 0.0);
+    Object o{.id = next_id_,
+             .filter = FusionFilter(p_W, v_per_step, config_),
+             .model = std::nullopt,
+             .laser_id = s.id,
+             .track = {.id = next_id_, .samples = {}}};
+    ++next_id_;
+    o.track.samples.push_back({.t_s = t_s, .p_W = p_W});
+    if (const auto region = UsableBodyRegion(camera_, p_W, config_)) {
+      o.model = ComputeColourHistogram(image, *region);
+    }
+    objects_.push_back(std::move(o));
+  }
+}
+
+}  // namespace footfall
