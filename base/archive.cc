@@ -105,6 +105,14 @@ struct Archive::Impl {
     return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
   }
 
+  // Writing: `items` as a one-line list [a, b, c] under `key`.
+  void WriteFlowList(std::string_view key, const std::vector<std::string>& items) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const std::string& item : items) list.push_back(item);
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    top().node[std::string(key)] = list;
+  }
+
   // Where a key at `path` was written: also an override below it, which
   // created the key (--set tracker.typo.x=1 creates 'typo').
   std::string WhereKey(const YAML::Node& node, const std::string& path) const {
@@ -445,10 +453,9 @@ void Archive::Visit(std::string_view key, std::vector<double>* value, const Rang
                     std::optional<std::size_t> size) {
   Impl& s = *impl_;
   if (!s.reading) {
-    YAML::Node list(YAML::NodeType::Sequence);
-    for (double v : *value) list.push_back(FormatNumber(v));
-    list.SetStyle(YAML::EmitterStyle::Flow);
-    s.top().node[std::string(key)] = list;
+    std::vector<std::string> items;
+    for (double v : *value) items.push_back(FormatNumber(v));
+    s.WriteFlowList(key, items);
     return;
   }
   YAML::Node node = s.Lookup(key);
@@ -521,10 +528,9 @@ void Archive::Visit(std::string_view key, std::vector<Eigen::Vector2d>* value) {
 void Archive::Visit(std::string_view key, std::vector<LocatedText>* value) {
   Impl& s = *impl_;
   if (!s.reading) {
-    YAML::Node list(YAML::NodeType::Sequence);
-    for (const LocatedText& v : *value) list.push_back(v.text);
-    list.SetStyle(YAML::EmitterStyle::Flow);
-    s.top().node[std::string(key)] = list;
+    std::vector<std::string> items;
+    for (const LocatedText& v : *value) items.push_back(v.text);
+    s.WriteFlowList(key, items);
     return;
   }
   YAML::Node node = s.Lookup(key);

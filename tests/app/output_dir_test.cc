@@ -5,27 +5,21 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/temp_dir_test.h"
+
 namespace footfall {
 namespace {
 
 namespace fs = std::filesystem;
 
-class OutputDirTest : public ::testing::Test {
+class OutputDirTest : public TempDirTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("footfall_outdir_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
   static void Write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
   static std::string Read(const fs::path& p) {
     std::stringstream s;
     s << std::ifstream(p).rdbuf();
     return s.str();
   }
-  fs::path root_;
 };
 
 TEST_F(OutputDirTest, AppearsOnlyOnCommit) {

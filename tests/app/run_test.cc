@@ -9,6 +9,7 @@
 
 #include "base/input_error.h"
 #include "sensors/io/scan_log.h"
+#include "tests/temp_dir_test.h"
 
 namespace footfall {
 namespace {
@@ -22,21 +23,13 @@ std::string Read(const fs::path& p) {
   return s.str();
 }
 
-class RunTest : public ::testing::Test {
+class RunTest : public TempDirTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("footfall_run_test_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
   RunSummary RunInto(const Scenario& s, const std::string& name) {
     RunOptions options;
     options.out_dir = root_ / name;
     return RunScenario(s, options);
   }
-  fs::path root_;
 };
 
 TEST_F(RunTest, SameScenarioAndSeedGiveByteIdenticalOutputs) {
@@ -152,9 +145,7 @@ TEST_F(RunTest, FailedRunLeavesNoOutput) {
   s.crowd.gates[0].edges = "no_such_edge";  // SUMO-side problem, found while starting
   EXPECT_THROW(RunInto(s, "failed"), InputError);
   EXPECT_FALSE(fs::exists(root_ / "failed"));
-  if (fs::exists(root_)) {
-    EXPECT_TRUE(fs::is_empty(root_));
-  }
+  EXPECT_TRUE(fs::is_empty(root_));
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "tests/run_footfall.h"
+#include "tests/temp_dir_test.h"
 
 namespace footfall {
 namespace {
@@ -23,17 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-class SweepCliTest : public ::testing::Test {
+class SweepCliTest : public TempDirTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("footfall_sweep_cli_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
   static int CountRuns(const fs::path& runs) {
     int n = 0;
     std::error_code error;
@@ -48,7 +40,6 @@ class SweepCliTest : public ::testing::Test {
     for (std::string line; std::getline(in, line);) lines.push_back(line);
     return lines;
   }
-  fs::path root_;
 };
 
 TEST_F(SweepCliTest, KilledHalfwayResumesDoingEveryRunOnce) {

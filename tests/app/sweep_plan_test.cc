@@ -8,6 +8,7 @@
 #include "app/sweep_dir.h"
 #include "app/sweep_metrics.h"
 #include "base/input_error.h"
+#include "tests/temp_dir_test.h"
 
 namespace footfall {
 namespace {
@@ -17,17 +18,8 @@ using ::testing::Contains;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-class SweepPlanTest : public ::testing::Test {
+class SweepPlanTest : public TempDirTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("footfall_sweep_plan_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
   // A sweep file in the temporary folder, its scenario given absolute.
   fs::path Sweep(const std::string& body) {
     const fs::path file = root_ / "sweep.yaml";
@@ -45,7 +37,6 @@ class SweepPlanTest : public ::testing::Test {
     }
     return "no error";
   }
-  fs::path root_;
 };
 
 TEST_F(SweepPlanTest, GridExpandsEveryCombinationWithSeedsFastest) {

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/temp_dir_test.h"
+
 namespace footfall {
 namespace {
 
@@ -25,12 +27,10 @@ TEST(SweepSummaryTest, IntervalIsStudentT) {
   EXPECT_FALSE(Stats({}).mean.has_value());
 }
 
-class SweepSummaryFiles : public ::testing::Test {
+class SweepSummaryFiles : public TempDirTest {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("footfall_sweep_summary_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    TempDirTest::SetUp();
     plan_.keys = {"a", "b"};
     plan_.metrics = {"mota"};
     // a in {1, 2} x b in {x, y} x 2 seeds; mota = a / 10 + seed / 100; one run
@@ -49,8 +49,6 @@ class SweepSummaryFiles : public ::testing::Test {
       results_.push_back(result);
     }
   }
-  void TearDown() override { fs::remove_all(root_); }
-  fs::path root_;
   SweepPlan plan_;
   std::vector<SweepResult> results_;
 };
