@@ -9,7 +9,10 @@
 #include "base/archive.h"
 #include "base/input_error.h"
 #include "sensors/io/ros_laser_bag.h"
+#include "sensors/io/camera_calibration_io.h"
 #include "sensors/io/scan_log.h"
+#include "sensors/io/video_reader.h"
+#include "trackers/cui/cui_fusion_tracker.h"
 #include "trackers/cui/cui_laser_tracker.h"
 #include "trackers/tracks.h"
 
@@ -55,13 +58,57 @@ double ScanRateHz(const std::vector<LaserScan>& scans) {
   return std::clamp(std::round(10.0 / gap_s) / 10.0, 0.1, 1000.0);
 }
 
+// The configuration file's keys: the laser subsystem's, and with a video the
+// fusion's beside them (as a scenario's tracker: block has them).
+struct TrackCuiConfig {
+  CuiLaserConfig laser;
+  CuiFusionConfig fusion;
+  bool with_video{false};
+  void Serialize(Archive& a) {
+    laser.Serialize(a);
+    if (with_video) fusion.Serialize(a);
+  }
+};
+
+// Laser scans and video frames to the fusion in time order, as they would
+// arrive live: a scan when it ends, a frame at its time.
+std::vector<Track> RunFusion(const TrackCuiOptions& o, const TrackCuiConfig& config,
+                             const std::vector<LaserScan>& scans, int* frames) {
+  const CameraCalibrationFile calibration = ReadCameraCalibration(o.camera_calibration);
+  if (!calibration.has_pose) {
+    throw InputError(o.camera_calibration +
+                     ": has no world_from_camera; expected the camera's pose in the world, "
+                     "as the fusion projects the laser's feet positions into the image");
+  }
+  VideoTiming timing;
+  timing.start_s = o.video_start_s;
+  timing.fps = o.video_fps;
+  VideoReader video(o.video, "camera", timing);
+  CuiFusionTracker tracker(config.laser, config.fusion, calibration.calibration);
+  std::size_t next_scan = 0;
+  for (std::optional<CameraImage> image = video.Next(); image; image = video.Next()) {
+    while (next_scan < scans.size() && scans[next_scan].t_end_s <= image->t_s) {
+      tracker.AddScan(scans[next_scan++]);
+    }
+    tracker.AddImage(std::move(*image));
+    ++*frames;
+  }
+  for (; next_scan < scans.size(); ++next_scan) tracker.AddScan(scans[next_scan]);
+  return tracker.Finish();
+}
+
 }  // namespace
 
 int RunTrackCui(const TrackCuiOptions& o) {
   if (o.out.empty()) throw InputError("track cui: --out DIR is required");
+  if (o.video.empty() != o.camera_calibration.empty()) {
+    throw InputError("track cui: --video and --camera-calibration go together (the fusion "
+                     "needs both)");
+  }
   const std::vector<LaserScan> scans = LoadScans(o);
-  CuiLaserConfig config;
-  config.frame_rate_hz = ScanRateHz(scans);
+  TrackCuiConfig config;
+  config.with_video = !o.video.empty();
+  config.laser.frame_rate_hz = ScanRateHz(scans);
   // Read over the data's defaults: keys absent from the file keep them.
   Archive archive =
       o.config.empty()
@@ -69,22 +116,31 @@ int RunTrackCui(const TrackCuiOptions& o) {
           : Archive::ForReading(o.config, o.overrides);
   archive.ReadRoot(&config);
 
-  CuiLaserTracker tracker(config);
-  for (const LaserScan& s : scans) tracker.AddScan(s);
-  const std::vector<Track> tracks = tracker.Finish();
+  int frames = 0;
+  std::vector<Track> tracks;
+  if (config.with_video) {
+    tracks = RunFusion(o, config, scans, &frames);
+  } else {
+    CuiLaserTracker tracker(config.laser);
+    for (const LaserScan& s : scans) tracker.AddScan(s);
+    tracks = tracker.Finish();
+  }
 
   OutputDir out(o.out);
   {
     std::ofstream csv(out.staging() / "tracks.csv");
-    WriteTracksCsv(csv, tracks, config.frame_rate_hz, scans.back().t_end_s);
+    WriteTracksCsv(csv, tracks, o.rate_hz.value_or(config.laser.frame_rate_hz),
+                   scans.back().t_end_s);
     std::ofstream yaml(out.staging() / "cui.yaml");
     yaml << WriteYaml(config);
     if (!csv || !yaml) throw InputError(o.out + ": cannot write tracks.csv and cui.yaml");
   }
   out.Commit();
   std::cout << "track cui: " << scans.size() << " scans over " << scans.back().t_end_s
-            << " s, frame rate " << config.frame_rate_hz << " Hz: " << tracks.size()
-            << " tracks -> " << (std::filesystem::path(o.out) / "tracks.csv").string() << "\n";
+            << " s, frame rate " << config.laser.frame_rate_hz << " Hz";
+  if (config.with_video) std::cout << ", " << frames << " video frames (laser + vision fusion)";
+  std::cout << ": " << tracks.size() << " tracks -> "
+            << (std::filesystem::path(o.out) / "tracks.csv").string() << "\n";
   return static_cast<int>(tracks.size());
 }
 
@@ -92,12 +148,27 @@ void AddTrackCuiCommand(CLI::App& track) {
   auto options = std::make_shared<TrackCuiOptions>();
   CLI::App* cmd = track.add_subcommand(
       "cui",
-      "Laser-only people tracking after Cui et al. 2005 (docs/cui.md) on recorded 2D scans:\n"
-      "a ROS 1 bag of sensor_msgs/LaserScan or footfall LD-A scan logs. Writes tracks.csv.");
+      "People tracking after Cui et al. 2005 (docs/cui.md) on recorded 2D scans: a ROS 1 bag\n"
+      "of sensor_msgs/LaserScan or footfall LD-A scan logs; laser-only, or fused with a\n"
+      "calibrated camera's video (--video, --camera-calibration). Writes tracks.csv.");
   cmd->add_option("--bag", options->bag, "ROS 1 bag with sensor_msgs/LaserScan messages");
   cmd->add_option("--topic", options->topic, "LaserScan topic (default: the bag's only one)");
   cmd->add_option("--scan-log", options->scan_logs, "footfall LD-A scan log(s), one per scanner");
-  cmd->add_option("--config", options->config, "YAML with CuiLaserConfig keys (docs/cui.md)");
+  cmd->add_option("--video", options->video,
+                  "Recorded video of a calibrated camera: runs the laser + vision fusion");
+  cmd->add_option("--camera-calibration", options->camera_calibration,
+                  "The video's camera calibration with its pose (OpenCV FileStorage YAML, as "
+                  "footfall run writes camera_NAME.yaml)");
+  cmd->add_option("--video-start-s", options->video_start_s,
+                  "Time of the video's first frame on the scans' clock (default 0)");
+  cmd->add_option("--video-fps", options->video_fps,
+                  "Frames per second (default: the rate the file declares)");
+  cmd->add_option("--rate", options->rate_hz,
+                  "tracks.csv frame rate in Hz (default: the tracker's; give a ground truth's "
+                  "rate, e.g. 10 for footfall's gt.csv, to score against it)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--config", options->config,
+                  "YAML with CuiLaserConfig keys, and with --video CuiFusionConfig's (docs/cui.md)");
   cmd->add_option("--set", options->overrides, "override a configuration key: key=value");
   cmd->add_option("--out", options->out, "output folder (created or replaced)")->required();
   cmd->callback([options] { RunTrackCui(*options); });

@@ -21,9 +21,10 @@ file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cc)
 add_library(sensors_io STATIC ${io_sources})
 target_link_libraries(sensors_io PUBLIC stream base
                       PRIVATE PkgConfig::PCAP tinyxml2::tinyxml2 yaml-cpp)
-# Camera calibrations are OpenCV FileStorage YAML (camera_calibration_io.cc).
-find_package(OpenCV REQUIRED COMPONENTS core)
-target_link_libraries(sensors_io PRIVATE opencv_core)
+# Camera calibrations are OpenCV FileStorage YAML (camera_calibration_io.cc);
+# recorded videos are decoded by OpenCV's FFmpeg backend (video_reader.cc).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
+target_link_libraries(sensors_io PRIVATE opencv_core opencv_imgproc opencv_videoio)
 # ROS 1 bags (ros_laser_bag.cc) with Debian's rosbag_storage, no ROS install; its
 # pkg-config file is broken (no pluginlib.pc), hence the folders and libraries by
 # name. ROS's message headers need C++17 (std::allocator<void>::rebind).

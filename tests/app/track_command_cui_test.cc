@@ -7,7 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/run.h"
+#include "app/scenario.h"
 #include "base/input_error.h"
+#include "metrics/score.h"
 #include "sensors/io/scan_log.h"
 #include "tests/real_data.h"
 #include "tests/trackers/cui_test_util.h"
@@ -60,6 +63,42 @@ TEST(TrackCuiCommandTest, TracksFromScanLogsOfTwoScanners) {
   o.overrides = {"frame_rate_hz=15"};
   EXPECT_EQ(RunTrackCui(o), 1);
   EXPECT_THAT(Slurp(dir / "out" / "cui.yaml"), HasSubstr("frame_rate_hz: 15\n"));
+  std::filesystem::remove_all(dir);
+}
+
+// The fusion on what a run recorded (the LD-A's scan log, the camera's MP4 and
+// its calibration), as on real data, against the same fusion inside the run:
+// the video's compression changes the colours a little, not the tracking.
+TEST(TrackCuiCommandTest, FusionOnARunsRecordedScansAndVideo) {
+  const std::filesystem::path dir = TempDir("video");
+  Scenario scenario = LoadScenario("scenarios/regression/occlusion/scenario.yaml",
+                                   {"duration_s=16", "sensors.0.record=true"});
+  RunOptions run;
+  run.out_dir = dir / "run";
+  RunScenario(scenario, run);
+  TrackCuiOptions o;
+  o.scan_logs = {(dir / "run" / "lda_floor_scanner.csv").string()};
+  o.video = (dir / "run" / "camera_cam.mp4").string();
+  o.camera_calibration = (dir / "run" / "camera_cam.yaml").string();
+  o.rate_hz = scenario.evaluation.rate_hz;  // tracks.csv frames as gt.csv's
+  o.out = (dir / "recorded").string();
+  RunTrackCui(o);
+  const DetectionTable gt = ReadDetections(dir / "run" / "gt.csv", TableRole::kGroundTruth);
+  ScoreConfig config;
+  config.roi = RoiSource::kGtColumn;
+  const auto score = [&](const std::filesystem::path& tracks) {
+    return Score(gt, ReadDetections(tracks, TableRole::kTracks), config).all;
+  };
+  const ScoreSet live = score(dir / "run" / "tracks.csv");
+  const ScoreSet recorded = score(dir / "recorded" / "tracks.csv");
+  EXPECT_NEAR(recorded.clear.mota, live.clear.mota, 0.05);
+  EXPECT_NEAR(recorded.identity.idf1, live.identity.idf1, 0.05);
+  EXPECT_EQ(recorded.clear.id_switches, live.clear.id_switches);
+  EXPECT_THAT(Slurp(dir / "recorded" / "cui.yaml"), HasSubstr("match_min_score: 0.7\n"));
+
+  o.camera_calibration.clear();
+  EXPECT_THAT([&] { RunTrackCui(o); },
+              ThrowsMessage<InputError>(HasSubstr("--video and --camera-calibration go together")));
   std::filesystem::remove_all(dir);
 }
 
