@@ -10,6 +10,7 @@
 #include "base/input_error.h"
 #include "metrics/detections.h"
 #include "render/camera_config.h"
+#include "render/hdl_points.h"
 #include "render/run_pictures.h"
 #include "sensors/io/scan_log.h"
 #include "sim/world.h"
@@ -68,7 +69,7 @@ std::vector<std::filesystem::path> RenderRun(const RenderOptions& options) {
   if (std::filesystem::is_regular_file(tracks_file)) {
     in.tracks = PersonRows(ReadFootfallCsv(tracks_file, TableRole::kTracks));
   }
-  // Laser returns from every LD-A scan log of the run (lda_NAME.csv).
+  // Laser returns from every LD-A scan log of the run (lda_NAME.csv) ...
   for (const auto& entry : std::filesystem::directory_iterator(options.run_dir)) {
     const std::string file_name = entry.path().filename().string();
     if (!entry.is_regular_file() || !file_name.starts_with("lda_") ||
@@ -82,6 +83,29 @@ std::vector<std::filesystem::path> RenderRun(const RenderOptions& options) {
         }
       }
     }
+  }
+  // And from every HDL-64E capture (hdl_NAME.pcap, .labels, .yaml), height-
+  // filtered and thinned (render/hdl_points.h), placed by the sensor's pose.
+  for (const auto& entry : std::filesystem::directory_iterator(options.run_dir)) {
+    const std::string file_name = entry.path().filename().string();
+    if (!entry.is_regular_file() || !file_name.starts_with("hdl_") ||
+        entry.path().extension() != ".pcap") {
+      continue;
+    }
+    const std::string name = entry.path().stem().string().substr(4);
+    const auto spec = std::find_if(
+        scenario.sensors.begin(), scenario.sensors.end(),
+        [&](const SensorSpec& s) { return s.type == "hdl64e" && s.name == name; });
+    if (spec == scenario.sensors.end()) {
+      throw InputError(entry.path().string() + ": the run's scenario.yaml has no hdl64e sensor '" +
+                       name + "'; expected the capture of one of its sensors");
+    }
+    std::filesystem::path labels = entry.path();
+    labels.replace_extension(".labels");
+    if (!std::filesystem::is_regular_file(labels)) labels.clear();
+    std::filesystem::path yaml = entry.path();
+    yaml.replace_extension(".yaml");
+    AppendHdlPoints(entry.path(), labels, yaml, spec->pose.ToIsometry(), &in.laser);
   }
   std::stable_sort(in.laser.begin(), in.laser.end(),
                    [](const LaserPoint& a, const LaserPoint& b) { return a.t_s < b.t_s; });
@@ -134,8 +158,9 @@ void AddRenderCommand(CLI::App& app) {
   CLI::App* render = app.add_subcommand(
       "render",
       "Draw a finished run: the camera view with ground-truth ellipses and tracks (one MP4 per\n"
-      "camera; an automatic camera when the scenario has none), a bird's-eye MP4 of ground\n"
-      "truth and tracks, a density map and a space-time picture (PNG). Writes into\n"
+      "camera; an automatic camera when the scenario has none), a bird's-eye MP4 of the laser\n"
+      "returns (LD-A and HDL-64E), ground truth and tracks, a density map and a space-time\n"
+      "picture (PNG). Writes into\n"
       "RUN_DIR/render unless --out is given (docs/camera.md).");
   render->add_option("RUN_DIR", options->run_dir, "Output folder of footfall run")->required();
   render->add_option("--out", options->out_dir, "Folder for the pictures (default RUN_DIR/render)");

@@ -93,9 +93,11 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   std::vector<std::string> count_columns = lasers.count_columns();
   for (const SensorSpec& spec : scenario.sensors) {
     if (spec.type != "camera") continue;
-    cameras.push_back(std::make_unique<CameraRecorder>(
-        scenario.scene, spec.camera, spec.pose.ToIsometry() * CameraFromSensorFrame(), spec.name,
-        scenario.seed, out.staging()));
+    // The pose as the calibration has it (a Tsai block brings its own).
+    const Eigen::Isometry3d X_WC =
+        MakeCameraCalibration(spec.camera, spec.pose.ToIsometry()).X_WC;
+    cameras.push_back(std::make_unique<CameraRecorder>(scenario.scene, spec.camera, X_WC,
+                                                       spec.name, scenario.seed, out.staging()));
     camera_names.push_back(spec.name);
     count_columns.push_back("pixels_" + spec.name);
   }
@@ -151,7 +153,11 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   summary.laser_firings = lasers.firings();
   summary.outputs = lasers.files();
   for (const SensorSpec& spec : scenario.sensors) {
-    if (spec.type == "camera") summary.outputs.push_back("camera_" + spec.name + ".mp4");
+    if (spec.type != "camera") continue;
+    summary.outputs.push_back("camera_" + spec.name + ".mp4");
+    if (spec.camera.write_ground_truth_images) {
+      summary.outputs.push_back("camera_" + spec.name + "_gt/");
+    }
   }
 
   nlohmann::ordered_json run;

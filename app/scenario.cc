@@ -12,11 +12,18 @@ namespace footfall {
 void SensorSpec::Serialize(Archive& a) {
   a.Visit("name", &name);
   a.VisitChoice("type", &type, {"lda", "hdl64e", "camera"});
-  a.Visit("pose", &pose);
+  // A Tsai-calibrated camera's pose is its calibration's (CameraConfig::tsai):
+  // not written, and rejected when given.
+  const bool tsai_pose = type == "camera" && camera.tsai.has_value();
+  if (a.reading() || !tsai_pose) a.Visit("pose", &pose);
   a.Visit("record", &record);
   if (type == "lda") lda.Serialize(a);
   if (type == "hdl64e") hdl64e.Serialize(a);
   if (type == "camera") camera.Serialize(a);
+  if (a.reading() && type == "camera" && camera.tsai && a.Has("pose")) {
+    a.FailAt("pose", "a camera with a tsai block takes its pose from tsai's rx_rad, ry_rad, "
+                     "rz_rad, tx_mm, ty_mm, tz_mm; remove the entry's pose");
+  }
   a.Require(!name.empty(), "a sensor needs a name");
 }
 

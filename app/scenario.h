@@ -35,6 +35,7 @@ struct EvaluationConfig {
 struct SensorSpec {
   std::string name;
   std::string type{"lda"};
+  /// X_WS. Absent for a camera with a `tsai:` block, whose calibration has it.
   PoseConfig pose;
   /// Laser sensors: writes the sensor's stream into the run folder
   /// (docs/formats.md); false still simulates it for gt.csv's visibility and the

@@ -136,7 +136,8 @@ int RunTrackSdat(const TrackSdatOptions& o) {
       << std::setprecision(6) << "duration_s: " << duration_s << "\nsweeps: " << st.sweeps
       << "\nreturns: " << st.returns << "\nmoving_points: " << st.moving_points
       << "\nwindows: " << st.windows << "\ntracklets: " << st.tracklets
-      << "\ntracks: " << tracks.size() << "\nwall_s: " << wall_s
+      << "\ntracks: " << tracks.size() << "\nthreads: " << tracker.num_threads()
+      << "\nwall_s: " << wall_s
       << "\ndetection_s: " << st.detection_s << "\nransac_s: " << st.ransac_s
       << "\nassociation_s: " << st.association_s << "\n";
   Write(out.staging() / "sdat_run.yaml", run.str());

@@ -2,11 +2,44 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <optional>
 
 #include "base/archive.h"
 #include "sensors/stream/camera.h"
 
 namespace footfall {
+
+/// A camera calibrated with Tsai's method (R. Y. Tsai 1987; the model Cui et
+/// al. 2005 calibrated with), as the `tsai:` block of a camera entry, with the
+/// names and units of R. Willson's reference implementation (its camera
+/// parameters and calibration constants) so that its output copies over:
+///
+///   p_C = R p_W + T,  R = Rz(rz) Ry(ry) Rx(rx)   (Willson's r1..r9; world in mm)
+///   Xu = f x_C / z_C,  Yu = f y_C / z_C,  Xu = Xd (1 + kappa1 r^2), ...
+///   u = sx Xd / dpx + Cx,  v = Yd / dpy + Cy
+///
+/// CalibrationFromTsai (sensors/stream/camera.h, docs/camera.md) converts it to
+/// OpenCV's model for the entry's width_px x height_px image. The camera frame
+/// of R, T is OpenCV's (x right, y down, z forward).
+struct TsaiConfig {
+  double f_mm{4.5};  ///< Effective focal length. @pre > 0
+  /// Radial distortion, distorted to undistorted. @pre in [-0.1, 0.1]
+  double kappa1_per_mm2{0.0};
+  double cx_px{319.5};    ///< Image centre Cx, frame-buffer pixels.
+  double cy_px{239.5};    ///< Image centre Cy.
+  double sx{1.0};         ///< Horizontal scale factor. @pre > 0
+  double dpx_mm{0.0129};  ///< Effective pixel pitch dx Ncx / Nfx. @pre > 0
+  double dpy_mm{0.0129};  ///< Pixel pitch dy. @pre > 0
+  double rx_rad{0.0};     ///< Willson's Rx, Ry, Rz (camera from world).
+  double ry_rad{0.0};
+  double rz_rad{0.0};
+  double tx_mm{0.0};  ///< Willson's Tx, Ty, Tz (camera from world), mm.
+  double ty_mm{0.0};
+  double tz_mm{0.0};
+
+  TsaiParameters ToParameters() const;
+  void Serialize(Archive& a);
+};
 
 /// The keys of a `sensors:` entry of `type: camera` (docs/camera.md): a
 /// calibrated colour camera rendered with OSMesa. The pose is the entry's
@@ -42,6 +75,11 @@ struct CameraConfig {
   /// height_px, diagonal_fov_deg and distortion (its pose, if any, is ignored:
   /// the pose is the sensor entry's).
   std::filesystem::path calibration;
+  /// Tsai-model parameters (TsaiConfig); when set, they give the image centre,
+  /// focal length and distortion (replacing diagonal_fov_deg and the
+  /// distortion keys) and the camera's pose (the sensor entry then has no
+  /// `pose`). Not together with `calibration`.
+  std::optional<TsaiConfig> tsai;
 
   /// Shutter time; motion blur spreads over [t - exposure_s, t]. @pre in [0, 1]
   double exposure_s{0.01};
@@ -59,11 +97,18 @@ struct CameraConfig {
   double ellipse_height_m{1.70};
   double ellipse_width_m{0.50};  ///< @pre > 0
 
+  /// Also write each frame's instance and depth images as PNGs into
+  /// camera_NAME_gt/ (render/ground_truth_images.h). Off by default: about
+  /// 20 kB per frame at 640 x 480 (measured on the test plaza), 1 GB an hour
+  /// at 15 fps, some 20 times the video.
+  bool write_ground_truth_images{false};
+
   void Serialize(Archive& a);
 };
 
 /// The camera's calibration: intrinsics and distortion from `config` (or its
-/// calibration file), X_WC = X_WS * CameraFromSensorFrame().
+/// calibration file), X_WC = X_WS * CameraFromSensorFrame(); with a Tsai
+/// block, everything from CalibrationFromTsai (X_WS is not used).
 /// @throws InputError when the calibration file cannot be read.
 CameraCalibration MakeCameraCalibration(const CameraConfig& config, const Eigen::Isometry3d& X_WS);
 

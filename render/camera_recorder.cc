@@ -5,6 +5,7 @@
 #include "base/atomic_file.h"
 #include "base/check.h"
 #include "base/number_text.h"
+#include "render/ground_truth_images.h"
 #include "render/overlay.h"
 #include "sensors/io/camera_calibration_io.h"
 
@@ -19,6 +20,7 @@ struct CameraRecorder::Impl {
   AtomicFile csv;
   overlay::AtomicVideo video;
   std::filesystem::path yaml_path;
+  std::unique_ptr<GroundTruthImageWriter> images;  // when write_ground_truth_images
   CameraFrame latest;
   std::map<int, int> pixels;
 
@@ -28,7 +30,11 @@ struct CameraRecorder::Impl {
         csv(out_dir / ("camera_" + name + ".csv")),
         video(out_dir / ("camera_" + name + ".mp4"), config.fps, calibration.intrinsics.width_px,
               calibration.intrinsics.height_px),
-        yaml_path(out_dir / ("camera_" + name + ".yaml")) {}
+        yaml_path(out_dir / ("camera_" + name + ".yaml")) {
+    if (config.write_ground_truth_images) {
+      images = std::make_unique<GroundTruthImageWriter>(out_dir, name);
+    }
+  }
 };
 
 namespace {
@@ -83,6 +89,7 @@ void CameraRecorder::Frame(const World& world, double t_s) {
     }
   }
   s.video.Write(bgr);
+  if (s.images) s.images->Write(s.latest);
   ++frames_;
 }
 
@@ -101,6 +108,7 @@ void CameraRecorder::Finish() {
   WriteCameraCalibration(s.yaml_path, s.renderer.calibration());
   s.video.Commit();
   s.csv.Commit();
+  if (s.images) s.images->Commit();
 }
 
 }  // namespace footfall

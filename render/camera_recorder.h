@@ -21,13 +21,15 @@ namespace footfall {
 ///   - `camera_NAME.csv`: per frame, one row per person present: visible
 ///     pixels, their bounding box and the body ellipse;
 ///   - `camera_NAME.yaml`: the calibration (OpenCV FileStorage, with pose);
+///   - with write_ground_truth_images, `camera_NAME_gt/`: each frame's
+///     instance and depth images (render/ground_truth_images.h);
 /// and answers how many pixels each person had in the latest frame (the
 /// `pixels_NAME` column of gt.csv). Nothing appears until Finish(): a recorder
 /// destroyed without it (an exception) leaves no file behind.
 ///
 ///   // SensorSpec spec (type camera) with CameraConfig spec.camera:
 ///   CameraRecorder camera(scenario.scene, spec.camera,
-///                         spec.pose.ToIsometry() * CameraFromSensorFrame(),
+///                         MakeCameraCalibration(spec.camera, spec.pose.ToIsometry()).X_WC,
 ///                         spec.name, scenario.seed, out_dir);
 ///   for (std::int64_t k = 0; camera.FrameTime(k) <= scenario.duration_s; ++k) {
 ///     world.AdvanceTo(camera.FrameTime(k));   // with the rest of the run's sensors
@@ -42,7 +44,7 @@ namespace footfall {
 class CameraRecorder {
  public:
   /// @param X_WC the camera's pose (OpenCV axes), usually
-  ///   sensor_pose.ToIsometry() * CameraFromSensorFrame().
+  ///   MakeCameraCalibration(config, sensor_pose.ToIsometry()).X_WC.
   /// @param out_dir an existing folder.
   /// @throws InputError when the calibration or a scene mesh cannot be read or
   /// the outputs cannot be opened.
@@ -62,7 +64,7 @@ class CameraRecorder {
   /// The latest frame (image and ground truth). @pre frames() > 0.
   const CameraFrame& latest() const;
   std::int64_t frames() const { return frames_; }
-  /// Closes the video and commits all three files. @throws InputError.
+  /// Closes the video and commits all files. @throws InputError.
   void Finish();
 
  private:

@@ -50,7 +50,8 @@ class AtomicVideo {
   bool committed_{false};
 };
 
-/// Writes a PNG atomically. @throws InputError when it cannot be written.
+/// Writes a PNG atomically: 8-bit BGR or any image cv::imencode takes (16-bit
+/// grey for depth). @throws InputError when it cannot be written.
 void WritePng(const std::filesystem::path& target, const cv::Mat& bgr);
 
 }  // namespace footfall::overlay

@@ -43,8 +43,9 @@ HitLabel DecodeInstance(std::uint32_t code);
 /// pillars (24-gons), fence bars (6-gons) and tree trunks (12-gons) as prisms;
 /// a fence's top rail as a box; a tree's crown as an opaque ellipsoid (the
 /// camera does not see through foliage); meshes from their PLY or OBJ file.
-/// The same geometry as the laser's (sensors/sim/laser_scene.h), with fewer
-/// sides per prism, as a camera resolves no finer.
+/// Built by BuildStaticMeshParts (sim/static_mesh.h) as the laser's scene is
+/// (sensors/sim/laser_scene.h), with fewer sides per prism and a smaller
+/// ground, as a camera resolves no finer.
 /// @throws InputError when a mesh file cannot be read.
 RenderMesh BuildStaticMesh(const SceneConfig& scene);
 

@@ -3,10 +3,10 @@
 #   sensors_io  - real formats (Velodyne pcap and calibration files, LD-A scan logs):
 #                 stream and base; libpcap, tinyxml2 and yaml-cpp private. Never sim/ or Embree.
 #   sensors     - the simulated LD-A and HDL-64E: ray casting the sim World with Embree
-#                 (private, like TBB and Assimp; no Embree header is visible to users).
+#                 (private, like TBB; no Embree header is visible to users). The static
+#                 scene's triangles come from sim/static_mesh (which reads mesh files).
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
-find_package(assimp REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
@@ -46,4 +46,4 @@ configure_file(sim/default_calibration.cc.in
 file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cc)
 add_library(sensors STATIC ${sim_sources} ${CMAKE_CURRENT_BINARY_DIR}/default_calibration.cc)
 target_link_libraries(sensors PUBLIC stream sim base
-                      PRIVATE sensors_io embree TBB::tbb assimp::assimp)
+                      PRIVATE sensors_io embree TBB::tbb)

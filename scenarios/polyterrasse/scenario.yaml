@@ -14,8 +14,10 @@
 # the south. Some stop at the balustrade to look at the view. Nothing stands on the
 # open ground: SUMO's walking areas do not avoid obstacles.
 #
-# Sensors (later issues): the HDL-64E at (0, 0), about 1.8 m up on its stand. Xiao
-# et al. find it effective within about 20 m, hence the region of interest.
+# Sensor: one static HDL-64E at 10 Hz, as in Xiao et al.'s evaluation on the
+# Polyterrasse data (their Sec. 4: the scanner stationed at an observation point,
+# "around 10Hz"). Xiao et al. find it effective within about 20 m, hence the
+# region of interest.
 name: polyterrasse
 description: >-
   Open terrace (ETH Polyterrasse, Xiao et al. 2016) around a static panoramic
@@ -83,3 +85,15 @@ scene:
     - {name: lamp_w, center_m: [-10, 0], radius_m: 0.08, height_m: 4.5}
     - {name: lamp_e, center_m: [10, 0], radius_m: 0.08, height_m: 4.5}
 roi: [[-20, -12], [20, -12], [20, 20], [-20, 20]]
+sensors:
+  # On the stand (1.6 m) in the gap of the planter row, optical centre 1.8 m up.
+  # Why there: in the middle of the open ground, both the terrace and the walkway
+  # lie within the 20 m Xiao et al. find effective. Why 1.8 m: about head height,
+  # the height of a tripod-mounted scanner, where the lasers above the horizon
+  # (up to +5 degrees, shipped S2.1 table) pass over the heads of the nearest
+  # people to those behind them; the steepest laser (-24.8 degrees) meets the
+  # ground 3.9 m away and knee height (0.5 m) 2.8 m away, so closer people are
+  # seen above the knees only. The stand's top (0.2 m below, 0.1 m radius) is
+  # outside every beam (the steepest drops 5 cm over 0.1 m).
+  - {name: stand, type: hdl64e, pose: {position_m: [0, 0, 1.8]}}
+tracker: {type: sdat}

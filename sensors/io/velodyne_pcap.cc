@@ -3,10 +3,12 @@
 #include <pcap/pcap.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <optional>
 
 #include "base/atomic_file.h"
 #include "base/check.h"
@@ -270,9 +272,10 @@ void VelodynePcapWriter::Commit() {
   s.committed = true;
 }
 
-std::vector<LaserSweep> ReadVelodynePcap(const std::filesystem::path& pcap_file,
-                                         const VelodyneCalibration& calibration,
-                                         const VelodynePcapReadOptions& options) {
+void ReadVelodynePcap(const std::filesystem::path& pcap_file,
+                      const VelodyneCalibration& calibration,
+                      const VelodynePcapReadOptions& options,
+                      const std::function<void(LaserSweep&&)>& on_sweep) {
   const int lasers = calibration.num_lasers();
   if (lasers != 64 && lasers != 32) {
     throw InputError(pcap_file.string() + ": the calibration has " + std::to_string(lasers) +
@@ -292,18 +295,22 @@ std::vector<LaserSweep> ReadVelodynePcap(const std::filesystem::path& pcap_file,
     throw InputError(pcap_file.string() + ": link type " + std::to_string(pcap_datalink(pcap)) +
                      "; expected Ethernet (1)");
   }
-  std::vector<std::uint32_t> labels;
+  // The labels are read packet by packet beside the capture (384 per packet),
+  // so that memory does not grow with the file; a packet past the end of the
+  // label file has unknown labels.
+  std::ifstream labels_in;
   if (!options.labels_file.empty()) {
-    std::ifstream in(options.labels_file, std::ios::binary);
-    if (!in) throw InputError(options.labels_file.string() + ": cannot open the label file");
-    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    labels.resize(bytes.size() / 4);
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-      labels[i] = GetU32(reinterpret_cast<const std::uint8_t*>(bytes.data()) + 4 * i);
+    labels_in.open(options.labels_file, std::ios::binary);
+    if (!labels_in) {
+      throw InputError(options.labels_file.string() + ": cannot open the label file");
     }
   }
+  std::array<std::uint8_t, 4 * 384> label_bytes{};
+  std::size_t packet_labels = 0;  // labels of the current packet that were read
 
-  std::vector<LaserSweep> sweeps;
+  // The sweep being filled; handed on when the next one starts.
+  std::optional<LaserSweep> sweep;
+  std::int64_t sweeps = 0;
   int last_rotation = -1;
   std::int64_t packet_index = 0;
   pcap_pkthdr* header = nullptr;
@@ -323,19 +330,24 @@ std::vector<LaserSweep> ReadVelodynePcap(const std::filesystem::path& pcap_file,
     if (packet_s - record_s > 1800.0) packet_s -= 3600.0;
     if (packet_s - record_s < -1800.0) packet_s += 3600.0;
 
+    packet_labels = 0;
+    if (labels_in.is_open()) {
+      labels_in.read(reinterpret_cast<char*>(label_bytes.data()), label_bytes.size());
+      packet_labels = static_cast<std::size_t>(labels_in.gcount()) / 4;
+    }
     const int columns = lasers == 64 ? 6 : 12;
     for (int c = 0; c < columns; ++c) {
       const int rotation = GetU16(payload + 100 * (lasers == 64 ? 2 * c : c) + 2);
-      if (rotation < last_rotation || sweeps.empty()) {
-        LaserSweep sweep;
-        sweep.sensor_id = options.sensor_id;
-        sweep.index = static_cast<std::int64_t>(sweeps.size());
-        sweep.X_WS = options.X_WS;
-        sweep.num_lasers = lasers;
-        sweeps.push_back(std::move(sweep));
+      if (rotation < last_rotation || !sweep) {
+        if (sweep) on_sweep(std::move(*sweep));
+        sweep.emplace();
+        sweep->sensor_id = options.sensor_id;
+        sweep->index = sweeps++;
+        sweep->X_WS = options.X_WS;
+        sweep->num_lasers = lasers;
       }
       last_rotation = rotation;
-      LaserSweep& sweep = sweeps.back();
+      LaserSweep& current = *sweep;
       for (int k = 0; k < lasers; ++k) {
         // Firing order: HDL-64E upper i with lower i + 32; HDL-32E 0..31.
         const int laser = lasers == 64 ? k / 2 + 32 * (k % 2) : k;
@@ -362,10 +374,10 @@ std::vector<LaserSweep> ReadVelodynePcap(const std::filesystem::path& pcap_file,
         r.azimuth_deg = rotation / 100.0;
         const std::uint16_t raw = GetU16(b + 4 + 3 * channel);
         r.intensity = b[4 + 3 * channel + 2];
-        const std::size_t label_index = static_cast<std::size_t>(packet_index) * 384 +
-                                        static_cast<std::size_t>(32 * block + channel);
-        r.label = label_index < labels.size() ? DecodeLabel(labels[label_index])
-                                              : HitLabel{HitKind::kUnknown, 0};
+        const std::size_t label_index = static_cast<std::size_t>(32 * block + channel);
+        r.label = label_index < packet_labels
+                      ? DecodeLabel(GetU32(label_bytes.data() + 4 * label_index))
+                      : HitLabel{HitKind::kUnknown, 0};
         if (raw != 0) {
           r.has_return = true;
           r.range_m = raw * calibration.distance_resolution_m +
@@ -373,9 +385,9 @@ std::vector<LaserSweep> ReadVelodynePcap(const std::filesystem::path& pcap_file,
           r.p_S = calibration.PointAt(laser, r.azimuth_deg, r.range_m);
           r.p_W = options.X_WS * r.p_S;
         }
-        if (sweep.returns.empty()) sweep.t_start_s = r.t_s;
-        sweep.t_end_s = std::max(sweep.t_end_s, r.t_s);
-        sweep.returns.push_back(r);
+        if (current.returns.empty()) current.t_start_s = r.t_s;
+        current.t_end_s = std::max(current.t_end_s, r.t_s);
+        current.returns.push_back(r);
       }
     }
     ++packet_index;
@@ -384,6 +396,15 @@ std::vector<LaserSweep> ReadVelodynePcap(const std::filesystem::path& pcap_file,
     throw InputError(pcap_file.string() + ": " + pcap_geterr(pcap) + " after packet " +
                      std::to_string(packet_index));
   }
+  if (sweep) on_sweep(std::move(*sweep));
+}
+
+std::vector<LaserSweep> ReadVelodynePcap(const std::filesystem::path& pcap_file,
+                                         const VelodyneCalibration& calibration,
+                                         const VelodynePcapReadOptions& options) {
+  std::vector<LaserSweep> sweeps;
+  ReadVelodynePcap(pcap_file, calibration, options,
+                   [&](LaserSweep&& sweep) { sweeps.push_back(std::move(sweep)); });
   return sweeps;
 }
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -109,6 +110,14 @@ struct VelodynePcapReadOptions {
 std::vector<LaserSweep> ReadVelodynePcap(const std::filesystem::path& pcap_file,
                                          const VelodyneCalibration& calibration,
                                          const VelodynePcapReadOptions& options = {});
+/// The same, handing each sweep to `on_sweep` as soon as it is complete, in
+/// order, instead of keeping them all: memory stays one sweep (an HDL-64E's
+/// minute is 80 million returns, 8 GB as LaserReturns). Sweeps handed on
+/// before an error was found stay handed on. @throws as above.
+void ReadVelodynePcap(const std::filesystem::path& pcap_file,
+                      const VelodyneCalibration& calibration,
+                      const VelodynePcapReadOptions& options,
+                      const std::function<void(LaserSweep&&)>& on_sweep);
 
 /// Writes a calibration in the ROS-style YAML (readable by
 /// ReadVelodyneCalibration), as the table that goes with a written capture.

@@ -7,15 +7,11 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
-#include <numbers>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
-#include <assimp/cimport.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <Eigen/Geometry>
 #include <embree3/rtcore.h>
 #include <tbb/parallel_for.h>
@@ -24,12 +20,11 @@
 #include "base/input_error.h"
 #include "sensors/sim/moving_mesh.h"
 #include "sensors/sim/ray_coverage.h"
+#include "sim/static_mesh.h"
 
 namespace footfall {
 
 namespace {
-
-using Triangle = std::array<std::uint32_t, 3>;
 
 // Embree reports misuse (our bug, never bad input) through this callback.
 void OnEmbreeError(void* /*user*/, RTCError code, const char* message) {
@@ -37,85 +32,6 @@ void OnEmbreeError(void* /*user*/, RTCError code, const char* message) {
                message ? message : "");
   std::abort();
 }
-
-// Triangles of one static element, built in world coordinates.
-struct TriangleSoup {
-  std::vector<Eigen::Vector3f> vertices;
-  std::vector<Triangle> triangles;
-
-  std::uint32_t Add(const Eigen::Vector3d& p) {
-    vertices.push_back(p.cast<float>());
-    return static_cast<std::uint32_t>(vertices.size() - 1);
-  }
-  void Quad(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-    triangles.push_back({a, b, c});
-    triangles.push_back({a, c, d});
-  }
-  // A box: centre of its bottom face, unit axes u and w on the ground, half
-  // sizes along them, bottom and top heights.
-  void Box(const Eigen::Vector2d& centre, const Eigen::Vector2d& u, double half_u,
-           double half_w, double z0, double z1) {
-    const Eigen::Vector2d w(-u.y(), u.x());
-    std::array<std::uint32_t, 8> v;
-    for (int i = 0; i < 8; ++i) {
-      const Eigen::Vector2d p = centre + ((i & 1) ? half_u : -half_u) * u +
-                                ((i & 2) ? half_w : -half_w) * w;
-      v[i] = Add({p.x(), p.y(), (i & 4) ? z1 : z0});
-    }
-    Quad(v[0], v[2], v[3], v[1]);  // bottom
-    Quad(v[4], v[5], v[7], v[6]);  // top
-    Quad(v[0], v[1], v[5], v[4]);
-    Quad(v[1], v[3], v[7], v[5]);
-    Quad(v[3], v[2], v[6], v[7]);
-    Quad(v[2], v[0], v[4], v[6]);
-  }
-  // A vertical prism standing for a cylinder of `radius_m`. A regular n-gon of
-  // circumradius R has mean width 2 n R sin(pi / n) / pi over all directions;
-  // R is set so that this equals the cylinder's diameter.
-  void Prism(const Eigen::Vector2d& centre, double radius_m, int n, double z0, double z1) {
-    const double R = radius_m * std::numbers::pi / (n * std::sin(std::numbers::pi / n));
-    const std::uint32_t first = static_cast<std::uint32_t>(vertices.size());
-    for (int i = 0; i < n; ++i) {
-      const double a = 2.0 * std::numbers::pi * i / n;
-      const Eigen::Vector2d p = centre + R * Eigen::Vector2d(std::cos(a), std::sin(a));
-      Add({p.x(), p.y(), z0});
-      Add({p.x(), p.y(), z1});
-    }
-    const std::uint32_t bottom = Add({centre.x(), centre.y(), z0});
-    const std::uint32_t top = Add({centre.x(), centre.y(), z1});
-    for (int i = 0; i < n; ++i) {
-      const std::uint32_t a0 = first + 2 * i, a1 = a0 + 1;
-      const std::uint32_t b0 = first + 2 * ((i + 1) % n), b1 = b0 + 1;
-      Quad(a0, b0, b1, a1);
-      triangles.push_back({bottom, b0, a0});
-      triangles.push_back({top, a1, b1});
-    }
-  }
-  // An ellipsoid, `rings` x `segments` latitude-longitude grid.
-  void Ellipsoid(const Eigen::Vector3d& centre, const Eigen::Vector3d& axes, int rings,
-                 int segments) {
-    const std::uint32_t south = Add(centre - Eigen::Vector3d(0, 0, axes.z()));
-    const std::uint32_t first = static_cast<std::uint32_t>(vertices.size());
-    for (int r = 1; r < rings; ++r) {
-      const double phi = -std::numbers::pi / 2 + std::numbers::pi * r / rings;
-      for (int s = 0; s < segments; ++s) {
-        const double theta = 2.0 * std::numbers::pi * s / segments;
-        Add(centre + Eigen::Vector3d(axes.x() * std::cos(phi) * std::cos(theta),
-                                     axes.y() * std::cos(phi) * std::sin(theta),
-                                     axes.z() * std::sin(phi)));
-      }
-    }
-    const std::uint32_t north = Add(centre + Eigen::Vector3d(0, 0, axes.z()));
-    auto at = [&](int r, int s) {
-      return first + static_cast<std::uint32_t>((r - 1) * segments + (s % segments));
-    };
-    for (int s = 0; s < segments; ++s) {
-      triangles.push_back({south, at(1, s + 1), at(1, s)});
-      triangles.push_back({north, at(rings - 1, s), at(rings - 1, s + 1)});
-      for (int r = 1; r < rings - 1; ++r) Quad(at(r, s), at(r, s + 1), at(r + 1, s + 1), at(r + 1, s));
-    }
-  }
-};
 
 struct StaticInfo {
   HitLabel label;
@@ -150,7 +66,7 @@ constexpr double kExtentSampleS = 0.025;
 
 void VehicleBox(const AgentState& s, std::span<Eigen::Vector3f> out) {
   const Eigen::Vector2d u(std::cos(s.heading_rad), std::sin(s.heading_rad));
-  TriangleSoup box;
+  TriangleMesh box;
   box.Box(s.p_W, u, 0.5 * s.box_size_m.x(), 0.5 * s.box_size_m.y(), 0.0, s.box_size_m.z());
   std::copy(box.vertices.begin(), box.vertices.end(), out.begin());
 }
@@ -164,7 +80,7 @@ struct CastContext {
 
 const MovingMesh::Topology& BoxTopology() {
   static const MovingMesh::Topology topology = [] {
-    TriangleSoup box;
+    TriangleMesh box;
     box.Box({0, 0}, {1, 0}, 1, 1, 0, 1);
     return MovingMesh::Topology(box.triangles, 8);
   }();
@@ -206,7 +122,7 @@ struct LaserScene::Impl {
     if (device) rtcReleaseDevice(device);
   }
 
-  void AddStatic(const TriangleSoup& soup, const StaticInfo& info) {
+  void AddStatic(const TriangleMesh& soup, const StaticInfo& info) {
     if (soup.triangles.empty()) return;
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
@@ -296,110 +212,27 @@ LaserScene::LaserScene(const SceneConfig& scene) : impl_(std::make_unique<Impl>(
   s.static_scene = rtcNewScene(s.device);
   rtcSetSceneBuildQuality(s.static_scene, RTC_BUILD_QUALITY_HIGH);
 
-  int id = 1;  // static element ids in the documented order (StaticIds)
-  auto info = [&](const Material& m) {
+  // Finer than the camera's (render/scene_mesh.cc): a 48-gon pillar strays
+  // from its circle by 0.2% of the radius, below a beam's range noise at any
+  // range it is seen at; the ground reaches past every sensor's range.
+  const StaticMeshDetail detail{.ground_half_m = 2000.0,
+                                .pillar_sides = 48,
+                                .fence_bar_sides = 12,
+                                .trunk_sides = 16,
+                                .crown_rings = 16,
+                                .crown_segments = 32};
+  for (const StaticMeshPart& part : BuildStaticMeshParts(scene, detail)) {
     StaticInfo i;
-    i.label = {HitKind::kStatic, id};
-    i.reflectivity = m.reflectivity;
-    return i;
-  };
-  {
-    TriangleSoup ground;
-    const double half_m = 2000.0;
-    ground.Quad(ground.Add({-half_m, -half_m, 0}), ground.Add({half_m, -half_m, 0}),
-                ground.Add({half_m, half_m, 0}), ground.Add({-half_m, half_m, 0}));
-    s.AddStatic(ground, info(scene.ground.material));
-    ++id;
-  }
-  for (const WallConfig& w : scene.walls) {
-    TriangleSoup soup;
-    const Eigen::Vector2d d = w.to_m - w.from_m;
-    soup.Box(0.5 * (w.from_m + w.to_m), d.normalized(), 0.5 * d.norm(), 0.5 * w.thickness_m, 0.0,
-             w.height_m);
-    s.AddStatic(soup, info(w.material));
-    ++id;
-  }
-  for (const BoxConfig& b : scene.boxes) {
-    TriangleSoup soup;
-    const double yaw = b.yaw_deg * std::numbers::pi / 180.0;
-    soup.Box(b.center_m, {std::cos(yaw), std::sin(yaw)}, 0.5 * b.size_m.x(), 0.5 * b.size_m.y(),
-             b.elevation_m, b.elevation_m + b.size_m.z());
-    s.AddStatic(soup, info(b.material));
-    ++id;
-  }
-  for (const PillarConfig& p : scene.pillars) {
-    TriangleSoup soup;
-    soup.Prism(p.center_m, p.radius_m, 48, 0.0, p.height_m);
-    s.AddStatic(soup, info(p.material));
-    ++id;
-  }
-  for (const FenceConfig& f : scene.fences) {
-    TriangleSoup soup;
-    const Eigen::Vector2d d = f.to_m - f.from_m;
-    const double length_m = d.norm();
-    const Eigen::Vector2d u = d / length_m;
-    // Bars centred on the segment, bar_spacing_m apart.
-    const int bars = static_cast<int>(std::floor(length_m / f.bar_spacing_m)) + 1;
-    const double first_m = 0.5 * (length_m - (bars - 1) * f.bar_spacing_m);
-    const double bar_top_m = f.height_m - f.rail_height_m;
-    for (int i = 0; i < bars; ++i) {
-      soup.Prism(f.from_m + (first_m + i * f.bar_spacing_m) * u, 0.5 * f.bar_diameter_m, 12, 0.0,
-                 bar_top_m);
+    i.label = {HitKind::kStatic, part.id};
+    i.reflectivity = part.material->reflectivity;
+    if (part.crown_of != nullptr) {
+      const Eigen::Vector3d axes = CrownAxes(*part.crown_of);
+      i.foliage = true;
+      i.transmittance = part.crown_of->foliage_transmittance;
+      i.crown_centre = CrownCentre(*part.crown_of);
+      i.crown_inv_axes2 = axes.cwiseProduct(axes).cwiseInverse();
     }
-    if (f.rail_height_m > 0.0) {
-      soup.Box(0.5 * (f.from_m + f.to_m), u, 0.5 * length_m, 0.5 * f.bar_diameter_m, bar_top_m,
-               f.height_m);
-    }
-    s.AddStatic(soup, info(f.material));
-    ++id;
-  }
-  for (const TreeConfig& t : scene.trees) {
-    TriangleSoup trunk;
-    trunk.Prism(t.center_m, t.trunk_radius_m, 16, 0.0, t.trunk_height_m);
-    s.AddStatic(trunk, info(t.trunk_material));
-    TriangleSoup crown;
-    const Eigen::Vector3d centre(t.center_m.x(), t.center_m.y(),
-                                 t.trunk_height_m + 0.5 * t.crown_height_m);
-    const Eigen::Vector3d axes(t.crown_radius_m, t.crown_radius_m, 0.5 * t.crown_height_m);
-    crown.Ellipsoid(centre, axes, 16, 32);
-    StaticInfo i = info(t.crown_material);
-    i.foliage = true;
-    i.transmittance = t.foliage_transmittance;
-    i.crown_centre = centre;
-    i.crown_inv_axes2 = axes.cwiseProduct(axes).cwiseInverse();
-    s.AddStatic(crown, i);
-    ++id;
-  }
-  for (const MeshConfig& m : scene.meshes) {
-    const aiScene* ai = aiImportFile(m.file.string().c_str(),
-                                     aiProcess_Triangulate | aiProcess_PreTransformVertices);
-    if (ai == nullptr) {
-      throw InputError(m.file.string() + ": cannot read the mesh (" + aiGetErrorString() +
-                       "); expected a PLY or OBJ triangle mesh");
-    }
-    TriangleSoup soup;
-    const Eigen::Isometry3d X_WM = m.pose.ToIsometry();
-    for (unsigned k = 0; k < ai->mNumMeshes; ++k) {
-      const aiMesh* mesh = ai->mMeshes[k];
-      const auto first = static_cast<std::uint32_t>(soup.vertices.size());
-      for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-        const aiVector3D& p = mesh->mVertices[v];
-        soup.Add(X_WM * (m.scale * Eigen::Vector3d(p.x, p.y, p.z)));
-      }
-      for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-        const aiFace& face = mesh->mFaces[f];
-        if (face.mNumIndices != 3) continue;  // points and lines left by the importer
-        soup.triangles.push_back(
-            {first + face.mIndices[0], first + face.mIndices[1], first + face.mIndices[2]});
-      }
-    }
-    aiReleaseImport(ai);
-    if (soup.triangles.empty()) {
-      throw InputError(m.file.string() + ": the mesh has no triangles; expected a PLY or OBJ "
-                                         "triangle mesh");
-    }
-    s.AddStatic(soup, info(m.material));
-    ++id;
+    s.AddStatic(part.mesh, i);
   }
   rtcCommitScene(s.static_scene);
 

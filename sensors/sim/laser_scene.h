@@ -28,8 +28,9 @@ struct SceneRay {
 /// vehicles of one time window [t_begin_s, t_end_s] (rebuilt by Update), each
 /// ray cast against the world as it is at the ray's own time.
 ///
-/// Static scene. Every element of the SceneConfig becomes triangles with its
-/// static element id as label and its material's reflectivity: the ground a
+/// Static scene. Every element of the SceneConfig becomes triangles
+/// (BuildStaticMeshParts, sim/static_mesh.h, which builds the camera's too)
+/// with its static element id as label and its material's reflectivity: the ground a
 /// 4 km square at z = 0; walls and boxes as boxes; pillars, fence bars and tree
 /// trunks as prisms whose polygons have the cylinder's mean width (so a beam
 /// sees the configured diameter on average over directions); a fence's top rail

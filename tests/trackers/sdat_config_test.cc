@@ -29,6 +29,8 @@ TEST(SdatConfigTest, RejectsBadValuesByName) {
               ThrowsMessage<InputError>(HasSubstr("min_gap_s")));
   EXPECT_THAT([] { ReadYamlText<SdatConfig>("window_s: 0.01\n"); },
               ThrowsMessage<InputError>(HasSubstr("window_s")));
+  EXPECT_THAT([] { ReadYamlText<SdatConfig>("num_threads: -1\n"); },
+              ThrowsMessage<InputError>(HasSubstr("num_threads")));
   EXPECT_THAT([] { ReadYamlText<SdatConfig>("lambda_trak_per_s: 1\n"); },
               ThrowsMessage<InputError>(HasSubstr("lambda_trak_per_s")));
 }

@@ -2,23 +2,18 @@
 // CLEAR MOT against exact ground truth, and the point-level Table 1 of both
 // detectors against the exact return labels.
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "sdat_plaza_scene.h"
+
 #include "metrics/detections.h"
 #include "metrics/point_labels.h"
 #include "metrics/score.h"
-#include "sensors/sim/laser_simulator.h"
-#include "sim/ground_truth.h"
-#include "sim/world.h"
-#include "tests/sim/plaza_fixture.h"
 #include "trackers/sdat/detection_labels.h"
 #include "trackers/sdat/max_distance.h"
 #include "trackers/sdat/sdat_tracker.h"
@@ -30,58 +25,9 @@ namespace {
 constexpr double kFromS = 14.0;     // people have walked in by then
 constexpr double kDurationS = 10.0;
 
-// The test plaza (tests/sim/plaza_fixture.h) with people crossing west-east
-// and south-north at 8 per minute each, 1.3 m/s: 3-6 present at a time. An
-// HDL-64E stands 1.8 m up in the middle; a wall runs along the north edge.
-struct Simulated {
-  std::vector<LaserSweep> sweeps;
-  std::string gt_csv;
-  double simulate_s{0.0};
-};
-
-const Simulated& Simulate() {
-  static const Simulated simulated = [] {
-    Simulated out;
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("footfall_sdat_scenario_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    World::Config config;
-    config.crowd = PlazaCrowd(
-        "walking_speed: {mean_mps: 1.3, sd_mps: 0, min_mps: 1.3, max_mps: 1.3}\n"
-        "pedestrian_flows:\n"
-        "  - {from: west, to: east, rate_per_min: 8}\n"
-        "  - {from: south, to: north, rate_per_min: 8}\n");
-    World world(config, 11, kFromS + kDurationS + 1, dir);
-    for (int k = 0; k <= static_cast<int>(kFromS * 10); ++k) {
-      world.AdvanceTo(k * 0.1);
-      world.ForgetBefore(k * 0.1 - 0.5);
-    }
-    SceneConfig scene;
-    scene.walls.push_back({.name = "north", .from_m = {-5, 21}, .to_m = {25, 21}});
-    std::vector<LaserSensor> sensors;
-    sensors.push_back({.name = "hdl",
-                       .X_WS = PoseConfig{.position_m = {10, 10, 1.8}}.ToIsometry(),
-                       .config = Hdl64eConfig{}});
-    LaserSimulator lasers(scene, sensors, 11, {});
-    std::ostringstream gt;
-    GroundTruthWriter writer(&gt, {});
-    const auto start = std::chrono::steady_clock::now();
-    const int steps = static_cast<int>(std::round(kDurationS * 10));
-    for (int k = 1; k <= steps; ++k) {
-      const double t0 = kFromS + (k - 1) * 0.1, t1 = kFromS + k * 0.1;
-      world.AdvanceTo(t1);
-      LaserOutput o = lasers.Simulate(world, t0, t1);
-      for (LaserSweep& s : o.sweeps) out.sweeps.push_back(std::move(s));
-      const int frame = static_cast<int>(std::round(t1 * 10));
-      writer.WriteFrame(frame, frame / 10.0, world.StateAt(frame / 10.0));
-      world.ForgetBefore(t1 - 0.5);
-    }
-    out.simulate_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    out.gt_csv = gt.str();
-    std::filesystem::remove_all(dir);
-    return out;
-  }();
+// The plaza of sdat_plaza_scene.h, simulated once for both tests.
+const testing::SimulatedPlaza& Simulate() {
+  static const testing::SimulatedPlaza simulated = testing::SimulatePlaza(kFromS, kDurationS);
   return simulated;
 }
 
@@ -96,7 +42,7 @@ const Simulated& Simulate() {
 // bound 0.6 leaves room for SUMO and Embree changes, and still fails when
 // identities swap or a track is lost for seconds.
 TEST(SdatScenarioTest, TracksAPlazaCrowdWithMotaAboveThreshold) {
-  const Simulated& sim = Simulate();
+  const testing::SimulatedPlaza& sim = Simulate();
   ASSERT_GT(sim.sweeps.size(), 90u);
   SdatTracker tracker(SdatConfig{}, 1);
   const auto start = std::chrono::steady_clock::now();
@@ -132,7 +78,7 @@ TEST(SdatScenarioTest, TracksAPlazaCrowdWithMotaAboveThreshold) {
 // precisions are measured and printed, with no penetrable objects in this
 // scene Max-Distance's precision stays high.
 TEST(SdatScenarioTest, PointLevelDetectionOfBothMethods) {
-  const Simulated& sim = Simulate();
+  const testing::SimulatedPlaza& sim = Simulate();
   for (const std::string detector : {"nearest_point", "max_distance"}) {
     SdatConfig config;
     config.detector = detector;

@@ -116,19 +116,43 @@ TEST(SdatTrackerTest, MaxDistanceDetectorGivesThePeoplePlusFenceTracks) {
   EXPECT_LT(mean_m, 0.05);
 }
 
-TEST(SdatTrackerTest, SameSeedSameTracks) {
-  const TrackerRun a = Track10s(SdatConfig{}, 9), b = Track10s(SdatConfig{}, 9);
+// Checks that two runs gave exactly the same tracks and tracklets.
+void ExpectSameRun(const TrackerRun& a, const TrackerRun& b) {
   ASSERT_EQ(a.tracks.size(), b.tracks.size());
   for (std::size_t i = 0; i < a.tracks.size(); ++i) {
     ASSERT_EQ(a.tracks[i].samples.size(), b.tracks[i].samples.size());
     for (std::size_t j = 0; j < a.tracks[i].samples.size(); ++j) {
+      EXPECT_EQ(a.tracks[i].samples[j].t_s, b.tracks[i].samples[j].t_s);
       EXPECT_EQ(a.tracks[i].samples[j].p_W, b.tracks[i].samples[j].p_W);
     }
   }
-  std::ostringstream ca, cb;
-  WriteTrackletsCsv(ca, a.tracklets);
-  WriteTrackletsCsv(cb, b.tracklets);
-  EXPECT_EQ(ca.str(), cb.str());
+  ASSERT_EQ(a.tracklets.size(), b.tracklets.size());
+  for (std::size_t i = 0; i < a.tracklets.size(); ++i) {
+    EXPECT_EQ(a.tracklets[i].window, b.tracklets[i].window);
+    EXPECT_EQ(a.tracklets[i].begin_W, b.tracklets[i].begin_W);
+    EXPECT_EQ(a.tracklets[i].end_W, b.tracklets[i].end_W);
+    EXPECT_EQ(a.tracklets[i].delta_energy, b.tracklets[i].delta_energy);
+    EXPECT_EQ(a.tracklets[i].num_inliers, b.tracklets[i].num_inliers);
+    EXPECT_EQ(a.tracklets[i].track_id, b.tracklets[i].track_id);
+  }
+  EXPECT_EQ(a.stats.moving_points, b.stats.moving_points);
+  EXPECT_EQ(a.stats.windows, b.stats.windows);
+}
+
+TEST(SdatTrackerTest, SameSeedSameTracks) {
+  ExpectSameRun(Track10s(SdatConfig{}, 9), Track10s(SdatConfig{}, 9));
+}
+
+// Detection and RANSAC run in parallel; with one thread each window is
+// extracted as soon as it is complete, with two in batches of two, so this
+// fails if a window's random stream or its inputs depended on scheduling.
+TEST(SdatTrackerTest, SameTracksWithOneAndTwoThreads) {
+  SdatConfig one, two;
+  one.num_threads = 1;
+  two.num_threads = 2;
+  const TrackerRun a = Track10s(one, 9), b = Track10s(two, 9);
+  ASSERT_GE(a.tracks.size(), 2u);  // the two people: not a vacuous comparison
+  ExpectSameRun(a, b);
 }
 
 TEST(SdatTrackerTest, TrackletsCsvNamesTheirTracks) {

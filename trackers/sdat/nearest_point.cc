@@ -5,6 +5,11 @@
 #include <cstdint>
 
 #include <nanoflann.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+
+#include "base/check.h"
 
 namespace footfall {
 
@@ -48,6 +53,10 @@ struct NearestPointDetector::Indexed {
 };
 
 namespace {
+
+// Returns labelled per TBB task: a few milliseconds of work when most are
+// settled by the range-image shortcut, so that task overhead stays small.
+constexpr std::size_t kReturnsPerTask = 4096;
 
 // nanoflann result set that only counts neighbours whose time gap to the query
 // lies in the window of Eq. 1 and stops the search once `needed` are found.
@@ -102,15 +111,30 @@ std::vector<LabelledSweep> NearestPointDetector::Add(LaserSweep sweep) {
     indexed->cloud.t_s.push_back(r.t_s);
   }
   indexed->sweep = std::move(sweep);
-  indexed->tree = std::make_unique<Indexed::Tree>(3, indexed->cloud,
-                                                  nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  Indexed* added = indexed.get();
   sweeps_.push_back(std::move(indexed));
-  return Emit(false);
+  // Building the tree takes about as long as labelling a sweep (profile in
+  // docs/benchmarks.md), so the two run side by side: a sweep is labelled only
+  // once the newest starts a whole Eq. 1 window after it ends (LabelComplete),
+  // so Label() never looks at the sweep whose tree is being built.
+  std::vector<LabelledSweep> out;
+  tbb::parallel_invoke(
+      [added] {
+        added->tree = std::make_unique<Indexed::Tree>(
+            3, added->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+      },
+      [&] { out = LabelComplete(false); });
+  Retire();
+  return out;
 }
 
-std::vector<LabelledSweep> NearestPointDetector::Flush() { return Emit(true); }
+std::vector<LabelledSweep> NearestPointDetector::Flush() {
+  std::vector<LabelledSweep> out = LabelComplete(true);
+  Retire();
+  return out;
+}
 
-std::vector<LabelledSweep> NearestPointDetector::Emit(bool all) {
+std::vector<LabelledSweep> NearestPointDetector::LabelComplete(bool all) {
   std::vector<LabelledSweep> out;
   const double newest_s = sweeps_.empty() ? 0.0 : sweeps_.back()->sweep.t_start_s;
   while (next_ < sweeps_.size() &&
@@ -118,6 +142,10 @@ std::vector<LabelledSweep> NearestPointDetector::Emit(bool all) {
     out.push_back(Label(next_));
     ++next_;
   }
+  return out;
+}
+
+void NearestPointDetector::Retire() {
   // A labelled sweep is kept while it can still be a neighbour of an
   // unlabelled one (or of the next to arrive): until it ended a whole window
   // before that one starts.
@@ -128,7 +156,6 @@ std::vector<LabelledSweep> NearestPointDetector::Emit(bool all) {
     sweeps_.pop_front();
     --next_;
   }
-  return out;
 }
 
 LabelledSweep NearestPointDetector::Label(std::size_t k) const {
@@ -142,14 +169,19 @@ LabelledSweep NearestPointDetector::Label(std::size_t k) const {
                        s->sweep.t_end_s > target.sweep.t_start_s + gap_min_s;
     const bool before = s->sweep.t_end_s > target.sweep.t_start_s - gap_max_s &&
                         s->sweep.t_start_s < target.sweep.t_end_s - gap_min_s;
-    if (after || before) others.push_back(s.get());
+    if (after || before) {
+      FOOTFALL_CHECK(s->tree != nullptr);  // see Add(): never the sweep being indexed
+      others.push_back(s.get());
+    }
   }
   const double radius2 = config_.neighbour_radius_m * config_.neighbour_radius_m;
-  LabelledSweep out;
-  out.moving.assign(target.sweep.returns.size(), false);
-  for (std::size_t i = 0; i < target.sweep.returns.size(); ++i) {
+  // Whether return i is moving: a function of the sweeps alone, so the returns
+  // are labelled in parallel (in the caller's TBB arena) with the same result
+  // whatever the thread count. One byte per return, as std::vector<bool> packs
+  // bits that two threads cannot write at once.
+  auto is_moving = [&](std::size_t i) {
     const std::int32_t p = target.point_of_return[i];
-    if (p < 0) continue;
+    if (p < 0) return false;
     const Eigen::Vector3d& q = target.cloud.p_W[p];
     const double t_s = target.cloud.t_s[p];
     // Shortcut, same result: the returns of the same laser within two azimuth
@@ -167,19 +199,27 @@ LabelledSweep NearestPointDetector::Label(std::size_t k) const {
         const double gap = std::abs(s->cloud.t_s[n] - t_s);
         found += gap > gap_min_s && gap < gap_max_s && (s->cloud.p_W[n] - q).squaredNorm() < radius2;
       }
-      if (found >= config_.static_min_neighbours) break;
+      if (found >= config_.static_min_neighbours) return false;
     }
-    if (found >= config_.static_min_neighbours) continue;  // static
     found = 0;
     for (const Indexed* s : others) {
       WindowCounter counter(radius2, s->cloud.t_s, t_s, gap_min_s, gap_max_s,
                             config_.static_min_neighbours - found);
       s->tree->findNeighbors(counter, q.data(), nanoflann::SearchParams());
       found += counter.count();
-      if (found >= config_.static_min_neighbours) break;
+      if (found >= config_.static_min_neighbours) return false;
     }
-    out.moving[i] = found < config_.static_min_neighbours;
-  }
+    return true;
+  };
+  std::vector<char> moving(target.sweep.returns.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, moving.size(), kReturnsPerTask),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        moving[i] = is_moving(i);
+                      }
+                    });
+  LabelledSweep out;
+  out.moving.assign(moving.begin(), moving.end());
   out.sweep = target.sweep;
   return out;
 }

@@ -20,6 +20,10 @@ namespace footfall {
 /// sweep as soon as every sweep up to sz/sp + dt after it has arrived (so
 /// 0.83 s late at the paper's values); Flush() labels the rest with the
 /// neighbours there are. Memory: the sweeps of about two windows.
+/// The returns of a sweep are labelled in parallel, in the TBB arena of the
+/// caller (SdatTracker bounds it to SdatConfig::num_threads), while the k-d
+/// tree of the sweep just added is built; each label is a function of the
+/// sweeps alone, so the thread count does not change it.
 class NearestPointDetector {
  public:
   /// Returns further than max_range_m from the sensor are not considered
@@ -36,7 +40,8 @@ class NearestPointDetector {
  private:
   struct Indexed;
   LabelledSweep Label(std::size_t k) const;
-  std::vector<LabelledSweep> Emit(bool all);
+  std::vector<LabelledSweep> LabelComplete(bool all);
+  void Retire();
 
   NearestPointConfig config_;
   double max_range_m_;

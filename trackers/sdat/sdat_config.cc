@@ -36,6 +36,7 @@ void SdatConfig::Serialize(Archive& a) {
   a.Visit("max_gap_windows", &max_gap_windows, AtLeast(0));
   a.Visit("min_track_duration_s", &min_track_duration_s, NonNegative());
   a.Visit("min_track_displacement_m", &min_track_displacement_m, NonNegative());
+  a.Visit("num_threads", &num_threads, AtLeast(0));
   a.Require(r_out_m > r_in_m, "r_out_m must exceed r_in_m (Eq. 5)");
 }
 

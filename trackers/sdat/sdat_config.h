@@ -122,7 +122,7 @@ struct SdatConfig {
   /// is accepted, kept unless they raise the energy by more than 5% (our
   /// addition: seed points lie on the body's surface, and Eq. 5 is flat within
   /// r_in, so the refit is what moves the line to the centre of the body's
-  /// points). @pre >= 0 @pre >= 0
+  /// points). @pre >= 0
   int refine_iterations{3};
   /// Tracklets of consecutive windows are connection candidates when their
   /// endpoints are this close (Sec. 3.3.2: "far-away endpoints can be
@@ -142,6 +142,13 @@ struct SdatConfig {
   /// anyway; with Max-Distance this is what removes the fences, and a person
   /// who stands still all the time with them. @pre >= 0
   double min_track_displacement_m{0.5};
+  /// Threads for detection (the returns of a sweep are labelled in parallel)
+  /// and RANSAC (complete control windows are extracted in parallel, each
+  /// from its own random stream DeriveRng(seed, "sdat/ransac/c")); 0: every
+  /// core. Association stays on one thread (Cliquer keeps static state). Not
+  /// a parameter of the method: tracks and tracklets are identical whatever
+  /// the value. @pre >= 0
+  int num_threads{0};
 
   void Serialize(Archive& a);
 };

@@ -7,6 +7,9 @@
 #include <optional>
 #include <string>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include "base/check.h"
 #include "base/random.h"
 #include "trackers/sdat/association.h"
@@ -34,9 +37,20 @@ class StageTimer {
 
 }  // namespace
 
+struct SdatTracker::Arena {
+  explicit Arena(int num_threads) : arena(num_threads) {}
+  tbb::task_arena arena;
+};
+
 SdatTracker::SdatTracker(const SdatConfig& config, std::uint64_t seed,
                          LabelledSweepObserver observer)
-    : config_(config), energy_(config), seed_(seed), observer_(std::move(observer)) {
+    : config_(config),
+      energy_(config),
+      seed_(seed),
+      observer_(std::move(observer)),
+      arena_(std::make_unique<Arena>(config.num_threads > 0
+                                         ? config.num_threads
+                                         : tbb::this_task_arena::max_concurrency())) {
   if (config_.detector == "max_distance") {
     max_distance_ = std::make_unique<MaxDistanceDetector>(config_.max_distance, config_.max_range_m);
   } else {
@@ -47,6 +61,8 @@ SdatTracker::SdatTracker(const SdatConfig& config, std::uint64_t seed,
 }
 
 SdatTracker::~SdatTracker() = default;
+
+int SdatTracker::num_threads() const { return arena_->arena.max_concurrency(); }
 
 void SdatTracker::AddSweep(const LaserSweep& sweep) {
   if (!started_) {
@@ -59,9 +75,14 @@ void SdatTracker::AddSweep(const LaserSweep& sweep) {
   std::vector<LabelledSweep> labelled;
   {
     StageTimer timer(&stats_.detection_s);
-    labelled = nearest_point_ ? nearest_point_->Add(sweep) : max_distance_->Add(sweep);
+    arena_->arena.execute([&] {
+      labelled = nearest_point_ ? nearest_point_->Add(sweep) : max_distance_->Add(sweep);
+    });
   }
   for (const LabelledSweep& l : labelled) OnLabelled(l);
+  // Windows are extracted in batches of one per thread (the first of a batch
+  // waits for the others to complete: a latency of num_threads windows).
+  if (static_cast<int>(complete_.size()) >= num_threads()) ProcessComplete();
 }
 
 void SdatTracker::OnLabelled(const LabelledSweep& labelled) {
@@ -71,7 +92,7 @@ void SdatTracker::OnLabelled(const LabelledSweep& labelled) {
     if (!labelled.moving[i]) continue;
     const LaserReturn& r = sweep.returns[i];
     const int c = static_cast<int>(std::floor((r.t_s - t_origin_s_) / config_.window_s));
-    // A window already processed gets no more points (cannot happen for sweeps
+    // A window already complete gets no more points (cannot happen for sweeps
     // in time order; a point just before the origin is not in any window).
     if (c < next_window_) continue;
     points_[c].push_back({.p_W = r.p_W.head<2>(), .t_s = r.t_s});
@@ -79,11 +100,13 @@ void SdatTracker::OnLabelled(const LabelledSweep& labelled) {
   }
   // Later sweeps fire after this one ended: every window that ends by then is complete.
   while (t_origin_s_ + (next_window_ + 1) * config_.window_s <= sweep.t_end_s) {
-    ProcessWindow(next_window_++);
+    CompleteWindow(next_window_++);
   }
 }
 
-void SdatTracker::ProcessWindow(int c) {
+// The window is frozen as soon as it is complete, scan period included, so
+// that what RANSAC sees does not depend on how windows are batched.
+void SdatTracker::CompleteWindow(int c) {
   ControlWindow window{.index = c,
                        .t_begin_s = t_origin_s_ + c * config_.window_s,
                        .t_end_s = t_origin_s_ + (c + 1) * config_.window_s,
@@ -93,13 +116,31 @@ void SdatTracker::ProcessWindow(int c) {
     window.points = std::move(it->second);
     points_.erase(it);
   }
-  ++stats_.windows;
-  std::vector<Tracklet> found;
+  complete_.push_back(std::move(window));
+}
+
+// RANSAC of the complete windows in parallel, each from its own random
+// stream, then their association one after another in window order.
+void SdatTracker::ProcessComplete() {
+  std::vector<std::vector<Tracklet>> found(complete_.size());
   {
     StageTimer timer(&stats_.ransac_s);
-    std::mt19937_64 rng = DeriveRng(seed_, "sdat/ransac/" + std::to_string(c));
-    found = ExtractTracklets(window, energy_, rng);
+    arena_->arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, complete_.size(), [&](std::size_t i) {
+        std::mt19937_64 rng =
+            DeriveRng(seed_, "sdat/ransac/" + std::to_string(complete_[i].index));
+        found[i] = ExtractTracklets(complete_[i], energy_, rng);
+      });
+    });
   }
+  for (std::size_t i = 0; i < complete_.size(); ++i) {
+    Associate(complete_[i].index, std::move(found[i]));
+  }
+  complete_.clear();
+}
+
+void SdatTracker::Associate(int c, std::vector<Tracklet> found) {
+  ++stats_.windows;
   stats_.tracklets += static_cast<std::int64_t>(found.size());
   std::vector<int> current;
   for (Tracklet& t : found) {
@@ -204,10 +245,12 @@ std::vector<Track> SdatTracker::Finish() {
   std::vector<LabelledSweep> rest;
   {
     StageTimer timer(&stats_.detection_s);
-    rest = nearest_point_ ? nearest_point_->Flush() : max_distance_->Flush();
+    arena_->arena.execute(
+        [&] { rest = nearest_point_ ? nearest_point_->Flush() : max_distance_->Flush(); });
   }
   for (const LabelledSweep& l : rest) OnLabelled(l);
-  while (!points_.empty()) ProcessWindow(next_window_++);
+  while (!points_.empty()) CompleteWindow(next_window_++);
+  ProcessComplete();
   RetireBefore(next_window_ + 1);
   std::vector<const SdatTrajectory*> kept;
   for (const SdatTrajectory& t : closed_) {

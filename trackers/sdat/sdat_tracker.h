@@ -10,6 +10,7 @@
 #include "sensors/stream/laser_return.h"
 #include "trackers/sdat/energy.h"
 #include "trackers/sdat/labelled_sweep.h"
+#include "trackers/sdat/ransac.h"
 #include "trackers/sdat/sdat_config.h"
 #include "trackers/sdat/trajectory.h"
 #include "trackers/tracks.h"
@@ -52,10 +53,16 @@ struct SdatStats {
 ///
 /// Memory stays bounded: a window's points are dropped once it has been
 /// associated, so the tracker holds the detector's sweeps (about two Eq. 1
-/// windows) and two control windows of points; what grows is the output
+/// windows) and two control windows of points, plus up to num_threads complete
+/// windows waiting for RANSAC; what grows is the output
 /// (control points and tracklets, two points per window each).
 /// Deterministic: the RANSAC of window c draws from DeriveRng(seed,
 /// "sdat/ransac/c"), so the same sweeps and seed give the same tracks.
+/// Parallel (config.num_threads, 0: every core): detection labels the returns
+/// of a sweep in parallel; complete windows are extracted by RANSAC in
+/// parallel, in batches of one per thread; association stays sequential, in
+/// window order. Tracks and tracklets are identical whatever the thread count.
+/// Stage times in stats() are wall time.
 ///
 ///   SdatTracker tracker(config, DeriveSeed...(scenario.seed));  // any uint64
 ///   for (const LaserSweep& s : sweeps) tracker.AddSweep(s);
@@ -84,10 +91,14 @@ class SdatTracker {
   /// (complete after Finish()).
   const std::vector<Tracklet>& tracklets() const { return tracklets_; }
   const SdatStats& stats() const { return stats_; }
+  /// The threads detection and RANSAC use: config.num_threads, or every core for 0.
+  int num_threads() const;
 
  private:
   void OnLabelled(const LabelledSweep& labelled);
-  void ProcessWindow(int c);
+  void CompleteWindow(int c);
+  void ProcessComplete();
+  void Associate(int c, std::vector<Tracklet> found);
   void LinkAcrossGaps(int c);
   void RetireBefore(int window);
 
@@ -95,13 +106,16 @@ class SdatTracker {
   SdatEnergy energy_;
   std::uint64_t seed_;
   LabelledSweepObserver observer_;
+  struct Arena;                    // TBB's task_arena, kept out of this header
+  std::unique_ptr<Arena> arena_;   // num_threads for detection and RANSAC
   std::unique_ptr<NearestPointDetector> nearest_point_;
   std::unique_ptr<MaxDistanceDetector> max_distance_;
   bool started_{false};
   double t_origin_s_{0.0};
   double scan_period_s_{0.0};
-  int next_window_{0};                                 // first window not processed
-  std::map<int, std::vector<SpaceTimePoint>> points_;  // by window, not yet processed
+  int next_window_{0};                                 // first window not complete
+  std::map<int, std::vector<SpaceTimePoint>> points_;  // by window, not yet complete
+  std::vector<ControlWindow> complete_;                // complete, not yet extracted
   std::vector<Tracklet> tracklets_;                    // the log
   std::vector<int> previous_;                          // tracklets of the last processed window
   std::map<int, SdatTrajectory> open_;                     // by first tracklet index
