@@ -19,9 +19,9 @@ std::optional<double> Number(const nlohmann::json& j, const char* key) {
   return j.at(key).get<double>();
 }
 
-std::string Cell(const std::optional<double>& v) { return v ? ShortestText(*v) : ""; }
-
 }  // namespace
+
+std::string Cell(const std::optional<double>& v) { return v ? ShortestText(*v) : ""; }
 
 std::string CsvCell(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;

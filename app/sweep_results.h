@@ -32,6 +32,9 @@ void WriteResultsCsv(const SweepPlan& plan, const std::vector<SweepResult>& resu
 /// "27 runs: 25 done, 1 failed, 1 pending".
 std::string DescribeResults(const std::vector<SweepResult>& results);
 
+/// A number's CSV cell: its shortest exact text, empty when unset.
+std::string Cell(const std::optional<double>& v);
+
 /// A CSV cell: quoted when it holds a comma, a quote or a line break.
 std::string CsvCell(const std::string& text);
 

@@ -10,7 +10,6 @@
 #include <boost/math/distributions/students_t.hpp>
 
 #include "base/atomic_file.h"
-#include "base/number_text.h"
 #include "render/line_plot.h"
 
 namespace footfall {
@@ -36,8 +35,6 @@ std::string StatsText(const MetricStats& m) {
   if (!m.low) return Fixed(*m.mean);
   return Fixed(*m.mean) + " [" + Fixed(*m.low) + ", " + Fixed(*m.high) + "]";
 }
-
-std::string Cell(const std::optional<double>& v) { return v ? ShortestText(*v) : ""; }
 
 // File names from keys and metrics: dots and other signs become '_'.
 std::string FileSafe(const std::string& text) {
