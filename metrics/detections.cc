@@ -1,75 +1,15 @@
 #include "metrics/detections.h"
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
-#include <cstring>
 
 #include "base/input_error.h"
+#include "metrics/text_lines.h"
 
 namespace footfall {
 namespace {
-
-// A whole file, read-only, mapped into memory: a million-row CSV is parsed in
-// place without copying it into a string first (measured faster than read() into
-// a buffer on the one-million-row benchmark).
-class MappedFile {
- public:
-  explicit MappedFile(const std::filesystem::path& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-      throw InputError(path.string() + ": cannot open for reading (" + std::strerror(errno) +
-                       "); expected a readable file");
-    }
-    struct stat st {};
-    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-      ::close(fd);
-      throw InputError(path.string() + ": not a regular file; expected a readable file");
-    }
-    size_ = static_cast<std::size_t>(st.st_size);
-    if (size_ > 0) {
-      void* data = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-      if (data == MAP_FAILED) {
-        const int error = errno;
-        ::close(fd);
-        throw InputError(path.string() + ": cannot read (" + std::strerror(error) +
-                         "); expected a readable file");
-      }
-      data_ = static_cast<const char*>(data);
-      ::madvise(data, size_, MADV_SEQUENTIAL);
-    }
-    ::close(fd);
-  }
-  ~MappedFile() {
-    if (data_) ::munmap(const_cast<char*>(data_), size_);
-  }
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
-
-  std::string_view text() const { return {data_ ? data_ : "", size_}; }
-
- private:
-  const char* data_{nullptr};
-  std::size_t size_{0};
-};
-
-// Asks for transparent huge pages on the 2 MiB-aligned inside of a large buffer.
-// Measured on the one-million-row benchmark: page faults on the row tables were a
-// quarter of the run time with 4 KiB pages. A hint only; failure is harmless.
-void AdviseHugePages(const void* data, std::size_t bytes) {
-  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-}
 
 std::string_view Trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -79,40 +19,17 @@ std::string_view Trim(std::string_view s) {
   return s;
 }
 
-// Walks the lines of a text, numbering them from 1.
-class LineReader {
- public:
-  explicit LineReader(std::string_view text) : text_(text) {}
-  bool Next(std::string_view* line) {
-    if (pos_ >= text_.size()) return false;
-    const std::size_t end = text_.find('\n', pos_);
-    const std::size_t stop = end == std::string_view::npos ? text_.size() : end;
-    *line = text_.substr(pos_, stop - pos_);
-    if (!line->empty() && line->back() == '\r') line->remove_suffix(1);
-    pos_ = stop + 1;
-    ++number_;
-    return true;
-  }
-  int number() const { return number_; }
-
- private:
-  std::string_view text_;
-  std::size_t pos_{0};
-  int number_{0};
-};
-
+// A byte loop: fields are a few characters long, too short for memchr to pay.
 void SplitComma(std::string_view line, std::vector<std::string_view>* fields) {
   fields->clear();
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    if (comma == std::string_view::npos) {
-      fields->push_back(Trim(line.substr(start)));
-      return;
-    }
-    fields->push_back(Trim(line.substr(start, comma - start)));
-    start = comma + 1;
+  const char* start = line.data();
+  const char* const end = line.data() + line.size();
+  for (const char* p = start; p != end; ++p) {
+    if (*p != ',') continue;
+    fields->push_back(Trim(std::string_view(start, static_cast<std::size_t>(p - start))));
+    start = p + 1;
   }
+  fields->push_back(Trim(std::string_view(start, static_cast<std::size_t>(end - start))));
 }
 
 void SplitWhitespace(std::string_view line, std::vector<std::string_view>* fields) {
@@ -185,21 +102,26 @@ std::int64_t ParseInteger(std::string_view field, const std::string& file, int l
 
 // Sorts by (frame, id) unless already sorted, then rejects repeated pairs.
 void SortAndCheckUnique(DetectionTable* table) {
-  auto before = [](const Detection& a, const Detection& b) {
-    return a.frame < b.frame || (a.frame == b.frame && a.id < b.id);
+  DetectionRows& rows = table->rows;
+  auto before = [&](std::size_t a, std::size_t b) {
+    return rows.frame[a] < rows.frame[b] ||
+           (rows.frame[a] == rows.frame[b] && rows.id[a] < rows.id[b]);
   };
-  if (!std::is_sorted(table->rows.begin(), table->rows.end(), before)) {
-    std::stable_sort(table->rows.begin(), table->rows.end(), before);
+  bool sorted = true;
+  for (std::size_t k = 1; k < rows.size() && sorted; ++k) sorted = !before(k, k - 1);
+  if (!sorted) {
+    std::vector<std::size_t> order(rows.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), before);
+    rows.Permute(order);
   }
-  for (std::size_t k = 1; k < table->rows.size(); ++k) {
-    const Detection& a = table->rows[k - 1];
-    const Detection& b = table->rows[k];
-    if (a.frame == b.frame && a.id == b.id) {
-      const Detection& later = a.line > b.line ? a : b;
-      const Detection& earlier = a.line > b.line ? b : a;
-      Fail(table->path, later.line,
-           "duplicate row for frame " + std::to_string(b.frame) + ", id " + std::to_string(b.id) +
-               " (first at line " + std::to_string(earlier.line) +
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    if (rows.frame[k - 1] == rows.frame[k] && rows.id[k - 1] == rows.id[k]) {
+      const int later = std::max(rows.line[k - 1], rows.line[k]);
+      const int earlier = std::min(rows.line[k - 1], rows.line[k]);
+      Fail(table->path, later,
+           "duplicate row for frame " + std::to_string(rows.frame[k]) + ", id " +
+               std::to_string(rows.id[k]) + " (first at line " + std::to_string(earlier) +
                "); expected one row per (frame, id)");
     }
   }
@@ -209,13 +131,11 @@ std::string RoleName(TableRole role) {
   return role == TableRole::kGroundTruth ? "ground truth" : "tracks";
 }
 
-}  // namespace
-
-DetectionTable ParseFootfallCsv(std::string_view text, const std::string& name, TableRole role) {
+template <class Lines>
+DetectionTable FootfallCsvFrom(Lines& lines, const std::string& name, TableRole role) {
   DetectionTable table;
   table.path = name;
   table.format = FileFormat::kFootfallCsv;
-  LineReader lines(text);
   std::string_view line;
   bool have_header = false;
   while (lines.Next(&line)) {
@@ -228,8 +148,10 @@ DetectionTable ParseFootfallCsv(std::string_view text, const std::string& name, 
     Fail(name, 0, "the file is empty; expected a CSV header line (frame,id,x_m,y_m,...)");
   }
   const int header_line = lines.number();
-  std::vector<std::string_view> header;
-  SplitComma(line, &header);
+  // Copied: a file's lines live only until the next one is read.
+  std::vector<std::string_view> header_fields;
+  SplitComma(line, &header_fields);
+  const std::vector<std::string> header(header_fields.begin(), header_fields.end());
   const int n_columns = static_cast<int>(header.size());
   auto find = [&](std::string_view column) {
     int found = -1;
@@ -246,7 +168,7 @@ DetectionTable ParseFootfallCsv(std::string_view text, const std::string& name, 
   };
   std::string found_list;
   for (int k = 0; k < n_columns; ++k) {
-    found_list += (k ? "," : "") + std::string(header[k]);
+    found_list += (k ? "," : "") + header[k];
   }
   auto require = [&](std::string_view column, std::string_view why) {
     const int k = find(column);
@@ -303,12 +225,19 @@ DetectionTable ParseFootfallCsv(std::string_view text, const std::string& name, 
   table.has_t = c_t >= 0;
   table.has_class = c_class >= 0;
   table.has_in_roi = c_roi >= 0;
+  DetectionRows::Columns columns;
+  columns.t_s = table.has_t;
+  columns.world = table.has_world;
+  columns.box = table.has_box;
+  columns.class_id = table.has_class;
+  columns.in_roi = table.has_in_roi;
+  columns.returns = !c_returns.empty();
+  columns.pixels = !c_pixels.empty();
 
   const std::int64_t min_id = is_gt ? 1 : 0;
   std::vector<std::string_view> fields;
   fields.reserve(n_columns);
-  table.rows.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')));
-  AdviseHugePages(table.rows.data(), table.rows.capacity() * sizeof(Detection));
+  table.rows.Reserve(lines.EstimateLines(), columns);
   while (lines.Next(&line)) {
     if (IsBlank(line)) continue;
     const int at = lines.number();
@@ -364,31 +293,25 @@ DetectionTable ParseFootfallCsv(std::string_view text, const std::string& name, 
       d.pixels = 0;
       for (int k : c_pixels) d.pixels += ParseInteger(fields[k], name, at, header[k], 0, false);
     }
-    table.rows.push_back(d);
+    table.rows.Append(d, columns);
   }
   SortAndCheckUnique(&table);
   return table;
 }
 
-DetectionTable ReadFootfallCsv(const std::filesystem::path& path, TableRole role) {
-  const MappedFile file(path);
-  return ParseFootfallCsv(file.text(), path.string(), role);
-}
-
-DetectionTable ParseMotChallenge(std::string_view text, const std::string& name, TableRole role) {
+template <class Lines>
+DetectionTable MotChallengeFrom(Lines& lines, const std::string& name, TableRole role) {
   DetectionTable table;
   table.path = name;
   table.format = FileFormat::kMotChallenge;
   table.has_box = true;
   const bool is_gt = role == TableRole::kGroundTruth;
   const std::size_t min_fields = is_gt ? 7 : 6;
-  LineReader lines(text);
   std::string_view line;
   std::vector<std::string_view> fields;
-  table.rows.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
-  AdviseHugePages(table.rows.data(), table.rows.capacity() * sizeof(Detection));
   std::size_t layout = 0;  // field count of the first row; every row must have it
   int layout_line = 0;
+  DetectionRows::Columns columns;  // decided by the layout
   while (lines.Next(&line)) {
     if (IsBlank(line)) continue;
     const int at = lines.number();
@@ -407,6 +330,12 @@ DetectionTable ParseMotChallenge(std::string_view text, const std::string& name,
     if (layout == 0) {
       layout = fields.size();
       layout_line = at;
+      columns.box = true;
+      columns.confidence = layout >= 7;
+      columns.world = layout >= 10;
+      columns.class_id = is_gt && layout >= 8 && layout < 10;
+      columns.visibility = is_gt && layout == 9;
+      table.rows.Reserve(lines.EstimateLines() + 1, columns);
     } else if (fields.size() != layout) {
       Fail(name, at,
            std::to_string(fields.size()) + " fields; expected " + std::to_string(layout) +
@@ -443,22 +372,17 @@ DetectionTable ParseMotChallenge(std::string_view text, const std::string& name,
         }
       }
     }
-    table.rows.push_back(d);
+    table.rows.Append(d, columns);
   }
-  table.has_world = layout >= 10;
-  table.has_class = is_gt && layout >= 8 && layout < 10;
-  table.has_visibility_ratio = is_gt && layout == 9;
+  table.has_world = columns.world;
+  table.has_class = columns.class_id;
+  table.has_visibility_ratio = columns.visibility;
   SortAndCheckUnique(&table);
   return table;
 }
 
-DetectionTable ReadMotChallenge(const std::filesystem::path& path, TableRole role) {
-  const MappedFile file(path);
-  return ParseMotChallenge(file.text(), path.string(), role);
-}
-
-FileFormat DetectFormat(std::string_view text) {
-  LineReader lines(text);
+template <class Lines>
+FileFormat FormatFrom(Lines& lines) {
   std::string_view line;
   while (lines.Next(&line)) {
     if (IsBlank(line)) continue;
@@ -477,13 +401,45 @@ FileFormat DetectFormat(std::string_view text) {
   return FileFormat::kFootfallCsv;
 }
 
+}  // namespace
+
+DetectionTable ParseFootfallCsv(std::string_view text, const std::string& name, TableRole role) {
+  TextLines lines(text);
+  return FootfallCsvFrom(lines, name, role);
+}
+
+DetectionTable ReadFootfallCsv(const std::filesystem::path& path, TableRole role) {
+  FileLines lines(path);
+  return FootfallCsvFrom(lines, path.string(), role);
+}
+
+DetectionTable ParseMotChallenge(std::string_view text, const std::string& name, TableRole role) {
+  TextLines lines(text);
+  return MotChallengeFrom(lines, name, role);
+}
+
+DetectionTable ReadMotChallenge(const std::filesystem::path& path, TableRole role) {
+  FileLines lines(path);
+  return MotChallengeFrom(lines, path.string(), role);
+}
+
+FileFormat DetectFormat(std::string_view text) {
+  TextLines lines(text);
+  return FormatFrom(lines);
+}
+
 DetectionTable ReadDetections(const std::filesystem::path& path, TableRole role,
                               const FileFormat* format) {
-  const MappedFile file(path);
-  const std::string_view text = file.text();
-  const FileFormat chosen = format ? *format : DetectFormat(text);
-  if (chosen == FileFormat::kMotChallenge) return ParseMotChallenge(text, path.string(), role);
-  return ParseFootfallCsv(text, path.string(), role);
+  FileLines lines(path);
+  FileFormat chosen;
+  if (format) {
+    chosen = *format;
+  } else {
+    chosen = FormatFrom(lines);
+    lines.Rewind();
+  }
+  if (chosen == FileFormat::kMotChallenge) return MotChallengeFrom(lines, path.string(), role);
+  return FootfallCsvFrom(lines, path.string(), role);
 }
 
 }  // namespace footfall

@@ -2,9 +2,10 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <limits>
 #include <string>
 #include <vector>
+
+#include "metrics/detection_rows.h"
 
 namespace footfall {
 
@@ -27,41 +28,6 @@ namespace footfall {
 /// non-finite (NaN, inf) number, a negative box size, and two rows for the same
 /// (frame, id). Rows may come in any order; the table is sorted by (frame, id).
 
-/// An axis-aligned image box, pixels, (left, top) corner plus size.
-struct ImageBox {
-  double left_px{0.0};
-  double top_px{0.0};
-  double width_px{0.0};
-  double height_px{0.0};
-};
-
-/// One row: one object (ground truth) or one hypothesis (tracks) in one frame.
-struct Detection {
-  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-  std::int64_t frame{0};
-  std::int64_t id{0};
-  double t_s{kNaN};  ///< NaN when the file has no `t_s`.
-  double x_m{kNaN};  ///< World plane position; NaN when the file has none.
-  double y_m{kNaN};
-  ImageBox box;  ///< Valid when the table's has_box.
-  int line{0};   ///< 1-based line in the file, for messages.
-
-  // Ground-truth attributes (left at their defaults for tracks).
-  /// Index into DetectionTable::class_names (CSV `class`), or the MOTChallenge
-  /// class number; -1 when the file has no class.
-  int class_id{-1};
-  /// MOTChallenge `conf` column: for ground truth 0 marks a row to ignore.
-  double confidence{1.0};
-  int in_roi{-1};  ///< CSV `in_roi`: 1 inside, 0 outside, -1 no such column.
-  /// Sums over the `returns_*` / `pixels_*` columns; -1 when there are none.
-  std::int64_t returns{-1};
-  std::int64_t pixels{-1};
-  /// MOTChallenge ground truth's visibility ratio (field 9 of MOT16/17/20): the
-  /// share of the box not occluded, in [0, 1]; NaN when the file has none.
-  double visibility{kNaN};
-};
-
 enum class FileFormat {
   kFootfallCsv,
   kMotChallenge,
@@ -71,7 +37,7 @@ enum class FileFormat {
 struct DetectionTable {
   std::string path;
   FileFormat format{FileFormat::kFootfallCsv};
-  std::vector<Detection> rows;
+  DetectionRows rows;
   bool has_world{false};  ///< x_m, y_m are set.
   bool has_box{false};    ///< box is set.
   bool has_t{false};

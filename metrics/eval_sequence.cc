@@ -9,39 +9,65 @@
 namespace footfall {
 namespace {
 
-// The distinct ids of a table, ascending, and each row's index among them.
-// Ids are usually compact (1..N), so a direct table is used when the id range is
-// small (O(rows)); otherwise a sort.
-void DenseIds(const DetectionTable& table, std::vector<std::int64_t>* ids,
-              std::vector<std::int32_t>* dense) {
-  ids->clear();
-  dense->resize(table.rows.size());
-  if (table.rows.empty()) return;
-  std::int64_t min = table.rows[0].id, max = table.rows[0].id;
-  for (const Detection& d : table.rows) {
-    min = std::min(min, d.id);
-    max = std::max(max, d.id);
-  }
-  const std::uint64_t range = static_cast<std::uint64_t>(max) - static_cast<std::uint64_t>(min);
-  if (range < 4 * table.rows.size() + 1024) {
-    std::vector<std::int32_t> index(range + 1, -1);
-    for (const Detection& d : table.rows) index[d.id - min] = 0;
-    for (std::uint64_t k = 0; k <= range; ++k) {
-      if (index[k] < 0) continue;
-      index[k] = static_cast<std::int32_t>(ids->size());
-      ids->push_back(min + static_cast<std::int64_t>(k));
+// The distinct ids of a table, ascending, and the dense index of each. Ids are
+// usually compact (1..N), so a direct table is used when the id range is small
+// (O(rows)); otherwise a binary search among the sorted ids. Looked up row by row
+// rather than stored per row: 4 bytes a row less to fault in.
+class DenseIds {
+ public:
+  explicit DenseIds(const RowVector<std::int64_t>& row_ids) {
+    if (row_ids.empty()) return;
+    const auto [min_it, max_it] = std::minmax_element(row_ids.begin(), row_ids.end());
+    min_ = *min_it;
+    const std::uint64_t range =
+        static_cast<std::uint64_t>(*max_it) - static_cast<std::uint64_t>(min_);
+    if (range < 4 * row_ids.size() + 1024) {
+      index_.assign(range + 1, -1);
+      for (std::int64_t id : row_ids) index_[id - min_] = 0;
+      for (std::uint64_t k = 0; k <= range; ++k) {
+        if (index_[k] < 0) continue;
+        index_[k] = static_cast<std::int32_t>(ids_.size());
+        ids_.push_back(min_ + static_cast<std::int64_t>(k));
+      }
+      return;
     }
-    for (std::size_t r = 0; r < table.rows.size(); ++r) (*dense)[r] = index[table.rows[r].id - min];
-    return;
+    ids_.assign(row_ids.begin(), row_ids.end());
+    std::sort(ids_.begin(), ids_.end());
+    ids_.erase(std::unique(ids_.begin(), ids_.end()), ids_.end());
   }
-  ids->reserve(table.rows.size());
-  for (const Detection& d : table.rows) ids->push_back(d.id);
-  std::sort(ids->begin(), ids->end());
-  ids->erase(std::unique(ids->begin(), ids->end()), ids->end());
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    (*dense)[r] = static_cast<std::int32_t>(
-        std::lower_bound(ids->begin(), ids->end(), table.rows[r].id) - ids->begin());
+
+  const std::vector<std::int64_t>& ids() const { return ids_; }
+  // `id` must be one of the table's.
+  std::int32_t operator()(std::int64_t id) const {
+    if (!index_.empty()) return index_[id - min_];
+    return static_cast<std::int32_t>(std::lower_bound(ids_.begin(), ids_.end(), id) - ids_.begin());
   }
+
+ private:
+  std::vector<std::int64_t> ids_;
+  std::vector<std::int32_t> index_;  // id - min_ -> dense index, -1 for no such id
+  std::int64_t min_{0};
+};
+
+// One frame's rows of one table, as the pair finder compares them: positions in
+// the world plane or image boxes (the other pointers are null).
+struct FrameRows {
+  const double* x_m{nullptr};
+  const double* y_m{nullptr};
+  const ImageBox* box{nullptr};
+  std::size_t size{0};
+};
+
+FrameRows Slice(const DetectionRows& rows, std::size_t begin, std::size_t end, MatchSpace space) {
+  FrameRows f;
+  f.size = end - begin;
+  if (space == MatchSpace::kWorld) {
+    f.x_m = rows.x_m.data() + begin;
+    f.y_m = rows.y_m.data() + begin;
+  } else {
+    f.box = rows.box.data() + begin;
+  }
+  return f;
 }
 
 // Finds the pairs of one frame within reach, sorted by (gt, track).
@@ -52,26 +78,25 @@ class PairFinder {
                          criterion.hota_zero_distance_m);
   }
 
-  void Find(const Detection* gt, std::size_t n_gt, const Detection* tracks, std::size_t n_tracks,
-            std::vector<NearPair>* pairs) {
+  void Find(const FrameRows& gt, const FrameRows& tracks, std::vector<NearPair>* pairs) {
     pairs->clear();
-    if (n_gt == 0 || n_tracks == 0) return;
+    if (gt.size == 0 || tracks.size == 0) return;
     // Every branch emits pairs ordered by (gt, track).
     if (criterion_.space == MatchSpace::kBox) {
-      FindBoxes(gt, n_gt, tracks, n_tracks, pairs);
-    } else if (n_gt * n_tracks <= 1024) {
-      FindAll(gt, n_gt, tracks, n_tracks, pairs);
+      FindBoxes(gt, tracks, pairs);
+    } else if (gt.size * tracks.size <= 1024) {
+      FindAll(gt, tracks, pairs);
     } else {
-      FindWithGrid(gt, n_gt, tracks, n_tracks, pairs);
+      FindWithGrid(gt, tracks, pairs);
     }
   }
 
  private:
-  void AddIfNear(const Detection* gt, std::size_t g, const Detection* tracks, std::size_t t,
+  void AddIfNear(const FrameRows& gt, std::size_t g, const FrameRows& tracks, std::size_t t,
                  std::vector<NearPair>* pairs) const {
     // sqrt of the sum of squares, as numpy.linalg.norm computes it.
-    const double dx = gt[g].x_m - tracks[t].x_m;
-    const double dy = gt[g].y_m - tracks[t].y_m;
+    const double dx = gt.x_m[g] - tracks.x_m[t];
+    const double dy = gt.y_m[g] - tracks.y_m[t];
     const double d = std::sqrt(dx * dx + dy * dy);
     if (d <= cutoff_m_) {
       pairs->push_back({static_cast<std::uint32_t>(g), static_cast<std::uint32_t>(t), d});
@@ -94,21 +119,20 @@ class PairFinder {
   // the key range [cell(x + dx, y - 1), cell(x + dx, y + 1)] of an object grows
   // with the object's own key, so one forward sweep over the sorted tracks finds
   // every neighbour: O(n log n) for the sorts, then linear.
-  void FindWithGrid(const Detection* gt, std::size_t n_gt, const Detection* tracks,
-                    std::size_t n_tracks, std::vector<NearPair>* pairs) {
+  void FindWithGrid(const FrameRows& gt, const FrameRows& tracks, std::vector<NearPair>* pairs) {
     cells_.clear();
     gt_cells_.clear();
-    for (std::size_t t = 0; t < n_tracks; ++t) {
-      const double cx = CellOf(tracks[t].x_m), cy = CellOf(tracks[t].y_m);
+    for (std::size_t t = 0; t < tracks.size; ++t) {
+      const double cx = CellOf(tracks.x_m[t]), cy = CellOf(tracks.y_m[t]);
       if (!(std::abs(cx) < kMaxCell && std::abs(cy) < kMaxCell)) {
-        return FindAll(gt, n_gt, tracks, n_tracks, pairs);
+        return FindAll(gt, tracks, pairs);
       }
       cells_.push_back({Key(cx, cy), static_cast<std::uint32_t>(t), 0.0, 0.0});
     }
-    for (std::size_t g = 0; g < n_gt; ++g) {
-      const double cx = CellOf(gt[g].x_m), cy = CellOf(gt[g].y_m);
+    for (std::size_t g = 0; g < gt.size; ++g) {
+      const double cx = CellOf(gt.x_m[g]), cy = CellOf(gt.y_m[g]);
       if (!(std::abs(cx) < kMaxCell - 2 && std::abs(cy) < kMaxCell - 2)) {
-        return FindAll(gt, n_gt, tracks, n_tracks, pairs);
+        return FindAll(gt, tracks, pairs);
       }
       gt_cells_.push_back({Key(cx, cy), static_cast<std::uint32_t>(g), cx, cy});
     }
@@ -132,19 +156,17 @@ class PairFinder {
     });
   }
 
-  void FindAll(const Detection* gt, std::size_t n_gt, const Detection* tracks, std::size_t n_tracks,
-               std::vector<NearPair>* pairs) const {
+  void FindAll(const FrameRows& gt, const FrameRows& tracks, std::vector<NearPair>* pairs) const {
     pairs->clear();
-    for (std::size_t g = 0; g < n_gt; ++g) {
-      for (std::size_t t = 0; t < n_tracks; ++t) AddIfNear(gt, g, tracks, t, pairs);
+    for (std::size_t g = 0; g < gt.size; ++g) {
+      for (std::size_t t = 0; t < tracks.size; ++t) AddIfNear(gt, g, tracks, t, pairs);
     }
   }
 
-  void FindBoxes(const Detection* gt, std::size_t n_gt, const Detection* tracks,
-                 std::size_t n_tracks, std::vector<NearPair>* pairs) const {
-    for (std::size_t g = 0; g < n_gt; ++g) {
-      for (std::size_t t = 0; t < n_tracks; ++t) {
-        const double iou = BoxIou(gt[g].box, tracks[t].box);
+  void FindBoxes(const FrameRows& gt, const FrameRows& tracks, std::vector<NearPair>* pairs) const {
+    for (std::size_t g = 0; g < gt.size; ++g) {
+      for (std::size_t t = 0; t < tracks.size; ++t) {
+        const double iou = BoxIou(gt.box[g], tracks.box[t]);
         if (iou > 0.0) {
           pairs->push_back({static_cast<std::uint32_t>(g), static_cast<std::uint32_t>(t), iou});
         }
@@ -182,9 +204,10 @@ double BoxIou(const ImageBox& a, const ImageBox& b) {
   return intersection / union_area;
 }
 
-Eigen::Vector2d RoiPoint(const Detection& d, MatchSpace space) {
-  if (space == MatchSpace::kWorld) return {d.x_m, d.y_m};
-  return {d.box.left_px + d.box.width_px / 2, d.box.top_px + d.box.height_px};
+Eigen::Vector2d RoiPoint(const DetectionRows& rows, std::size_t k, MatchSpace space) {
+  if (space == MatchSpace::kWorld) return {rows.x_m[k], rows.y_m[k]};
+  const ImageBox& box = rows.box[k];
+  return {box.left_px + box.width_px / 2, box.top_px + box.height_px};
 }
 
 std::vector<EvalSequence> BuildEvalSequences(
@@ -193,14 +216,11 @@ std::vector<EvalSequence> BuildEvalSequences(
     Convention convention, const std::optional<std::vector<Eigen::Vector2d>>& roi_polygon) {
   const std::size_t n_sets = roles_per_set.size();
   std::vector<EvalSequence> sets(n_sets);
-  std::vector<std::int64_t> gt_ids, track_ids;
-  std::vector<std::int32_t> gt_dense, track_dense;
-  DenseIds(gt, &gt_ids, &gt_dense);
-  DenseIds(tracks, &track_ids, &track_dense);
+  const DenseIds gt_dense(gt.rows.id), track_dense(tracks.rows.id);
   for (EvalSequence& s : sets) {
     s.space = criterion.space;
-    s.gt_ids = gt_ids;
-    s.track_ids = track_ids;
+    s.gt_ids = gt_dense.ids();
+    s.track_ids = track_dense.ids();
     s.gt.reserve(gt.rows.size());
     s.track.reserve(tracks.rows.size());
     s.pairs.reserve(std::min(gt.rows.size(), tracks.rows.size()) + 1024);
@@ -213,35 +233,36 @@ std::vector<EvalSequence> BuildEvalSequences(
   std::vector<int> matched_gt_of_track, new_gt_index, new_track_index;
   std::vector<char> outside;
 
+  const RowVector<std::int64_t>& gt_frames = gt.rows.frame;
+  const RowVector<std::int64_t>& track_frames = tracks.rows.frame;
   std::size_t g0 = 0, t0 = 0;
-  while (g0 < gt.rows.size() || t0 < tracks.rows.size()) {
+  while (g0 < gt_frames.size() || t0 < track_frames.size()) {
     std::int64_t frame;
-    if (g0 < gt.rows.size() && t0 < tracks.rows.size()) {
-      frame = std::min(gt.rows[g0].frame, tracks.rows[t0].frame);
-    } else if (g0 < gt.rows.size()) {
-      frame = gt.rows[g0].frame;
+    if (g0 < gt_frames.size() && t0 < track_frames.size()) {
+      frame = std::min(gt_frames[g0], track_frames[t0]);
+    } else if (g0 < gt_frames.size()) {
+      frame = gt_frames[g0];
     } else {
-      frame = tracks.rows[t0].frame;
+      frame = track_frames[t0];
     }
     std::size_t g1 = g0, t1 = t0;
-    while (g1 < gt.rows.size() && gt.rows[g1].frame == frame) ++g1;
-    while (t1 < tracks.rows.size() && tracks.rows[t1].frame == frame) ++t1;
+    while (g1 < gt_frames.size() && gt_frames[g1] == frame) ++g1;
+    while (t1 < track_frames.size() && track_frames[t1] == frame) ++t1;
     const std::size_t n_gt = g1 - g0, n_tracks = t1 - t0;
-    const Detection* frame_gt = gt.rows.data() + g0;
-    const Detection* frame_tracks = tracks.rows.data() + t0;
     double t_s = Detection::kNaN;
     if (n_gt > 0 && gt.has_t) {
-      t_s = frame_gt[0].t_s;
+      t_s = gt.rows.t_s[g0];
     } else if (n_tracks > 0 && tracks.has_t) {
-      t_s = frame_tracks[0].t_s;
+      t_s = tracks.rows.t_s[t0];
     }
 
-    finder.Find(frame_gt, n_gt, frame_tracks, n_tracks, &raw);
+    finder.Find(Slice(gt.rows, g0, g1, criterion.space),
+                Slice(tracks.rows, t0, t1, criterion.space), &raw);
     bool any_outside = false;
     if (roi_polygon) {
       outside.assign(n_tracks, 0);
       for (std::size_t t = 0; t < n_tracks; ++t) {
-        outside[t] = !InsidePolygon(*roi_polygon, RoiPoint(frame_tracks[t], criterion.space));
+        outside[t] = !InsidePolygon(*roi_polygon, RoiPoint(tracks.rows, t0 + t, criterion.space));
         any_outside = any_outside || outside[t];
       }
     }
@@ -284,9 +305,9 @@ std::vector<EvalSequence> BuildEvalSequences(
               any_outside && outside[t] && (g < 0 || roles[g] != GtRole::kScored);
           if (on_ignored || lost_outside) {
             new_track_index[t] = -1;
-            IgnoredTrack ignored{frame, t_s, frame_tracks[t].id, kNoId, Detection::kNaN};
+            IgnoredTrack ignored{frame, t_s, tracks.rows.id[t0 + t], kNoId, Detection::kNaN};
             if (g >= 0) {
-              ignored.gt_id = frame_gt[g].id;
+              ignored.gt_id = gt.rows.id[g0 + g];
               const NearPair key{static_cast<std::uint32_t>(g), static_cast<std::uint32_t>(t), 0};
               const auto it = std::lower_bound(
                   raw.begin(), raw.end(), key, [](const NearPair& a, const NearPair& b) {
@@ -306,14 +327,14 @@ std::vector<EvalSequence> BuildEvalSequences(
       for (std::size_t g = 0; g < n_gt; ++g) {
         if (roles[g] != GtRole::kScored) continue;
         new_gt_index[g] = static_cast<int>(s.gt.size() - f.gt_begin);
-        s.gt.push_back(gt_dense[g0 + g]);
+        s.gt.push_back(gt_dense(gt.rows.id[g0 + g]));
       }
       f.gt_end = static_cast<std::uint32_t>(s.gt.size());
       f.track_begin = static_cast<std::uint32_t>(s.track.size());
       for (std::size_t t = 0; t < n_tracks; ++t) {
         if (new_track_index[t] < 0) continue;
         new_track_index[t] = static_cast<int>(s.track.size() - f.track_begin);
-        s.track.push_back(track_dense[t0 + t]);
+        s.track.push_back(track_dense(tracks.rows.id[t0 + t]));
       }
       f.track_end = static_cast<std::uint32_t>(s.track.size());
       f.pair_begin = static_cast<std::uint32_t>(s.pairs.size());

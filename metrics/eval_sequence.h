@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "metrics/detections.h"
+#include "metrics/huge_page_allocator.h"
 
 namespace footfall {
 
@@ -120,10 +121,10 @@ struct EvalSequence {
   std::vector<std::int64_t> gt_ids;     ///< Dense index -> id in the file.
   std::vector<std::int64_t> track_ids;  ///< Dense index -> id in the file.
   std::vector<Frame> frames;            ///< Every frame of either file, ascending.
-  std::vector<std::int32_t> gt;         ///< Dense id of each scored row.
-  std::vector<std::int32_t> track;      ///< Dense id of each kept track row.
-  std::vector<NearPair> pairs;
-  std::vector<IgnoredTrack> ignored_tracks;
+  RowVector<std::int32_t> gt;           ///< Dense id of each scored row.
+  RowVector<std::int32_t> track;        ///< Dense id of each kept track row.
+  RowVector<NearPair> pairs;
+  RowVector<IgnoredTrack> ignored_tracks;
 
   std::size_t num_gt_rows() const { return gt.size(); }
   std::size_t num_track_rows() const { return track.size(); }
@@ -132,7 +133,7 @@ struct EvalSequence {
 /// The point of a row a region-of-interest polygon is tested with: its world
 /// position, or for image boxes the bottom centre of its box in pixels (where
 /// the feet are, as a ground-plane region seen in the image).
-Eigen::Vector2d RoiPoint(const Detection& d, MatchSpace space);
+Eigen::Vector2d RoiPoint(const DetectionRows& rows, std::size_t k, MatchSpace space);
 
 /// Selects the rows of each score set and pairs them up.
 ///

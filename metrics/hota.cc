@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "base/assignment.h"
+#include "metrics/huge_page_allocator.h"
 
 namespace footfall {
 
@@ -26,8 +27,9 @@ HotaResult ComputeHota(const EvalSequence& seq, const MatchCriterion& criterion)
   std::unordered_map<std::uint64_t, std::int32_t> slot_of;
   std::vector<std::int32_t> slot_object, slot_track;
   std::vector<double> potential;
-  std::vector<std::int32_t> pair_slot(seq.pairs.size(), -1);
-  std::vector<double> pair_similarity(seq.pairs.size(), 0.0);
+  // The similarity of a pair is computed again where needed rather than stored:
+  // 8 bytes a pair less to fault in, the same value.
+  RowVector<std::int32_t> pair_slot(seq.pairs.size(), -1);
   std::vector<double> gt_count(seq.gt_ids.size(), 0.0), track_count(seq.track_ids.size(), 0.0);
   std::vector<double> row_sum, col_sum;
   std::vector<std::int32_t> last_track(seq.gt_ids.size(), -1), last_slot(seq.gt_ids.size(), -1);
@@ -40,13 +42,12 @@ HotaResult ComputeHota(const EvalSequence& seq, const MatchCriterion& criterion)
     col_sum.assign(n_tracks, 0.0);
     for (std::uint32_t k = f.pair_begin; k < f.pair_end; ++k) {
       const double s = criterion.HotaSimilarity(seq.pairs[k].value);
-      pair_similarity[k] = s;
       row_sum[seq.pairs[k].gt] += s;
       col_sum[seq.pairs[k].track] += s;
     }
     for (std::uint32_t k = f.pair_begin; k < f.pair_end; ++k) {
       const NearPair& p = seq.pairs[k];
-      const double similarity = pair_similarity[k];
+      const double similarity = criterion.HotaSimilarity(p.value);
       if (similarity <= 0.0) continue;
       const double denominator = row_sum[p.gt] + col_sum[p.track] - similarity;
       const double normalised = denominator > DBL_EPSILON ? similarity / denominator : 0.0;
@@ -76,10 +77,11 @@ HotaResult ComputeHota(const EvalSequence& seq, const MatchCriterion& criterion)
   }
 
   // Pass 2: per frame, the assignment maximising alignment x similarity.
-  std::vector<std::array<std::int32_t, kA>> matches(potential.size());
+  RowVector<std::array<std::int32_t, kA>> matches(potential.size());
   std::array<double, kA> loc_sum{};
   std::vector<WeightedEdge> edges;
   std::vector<std::uint32_t> edge_pair;
+  std::vector<std::uint32_t> row_edges;  // edges of row g: row_edges[g] .. row_edges[g + 1]
   MatchingWorkspace workspace;
   for (const EvalSequence::Frame& f : seq.frames) {
     const std::int64_t n_gt = f.gt_end - f.gt_begin;
@@ -95,23 +97,25 @@ HotaResult ComputeHota(const EvalSequence& seq, const MatchCriterion& criterion)
     edge_pair.clear();
     for (std::uint32_t k = f.pair_begin; k < f.pair_end; ++k) {
       if (pair_slot[k] < 0) continue;
-      const double score = alignment[pair_slot[k]] * pair_similarity[k];
+      const double score = alignment[pair_slot[k]] * criterion.HotaSimilarity(seq.pairs[k].value);
       if (score <= 0.0) continue;
       edges.push_back(
           {static_cast<int>(seq.pairs[k].gt), static_cast<int>(seq.pairs[k].track), score});
       edge_pair.push_back(k);
     }
+    // Edges follow the pairs, sorted by (row, col); a chosen edge is found among
+    // its row's few (a binary search over all of them took a third of HOTA's time).
+    row_edges.assign(n_gt + 1, 0);
+    for (const WeightedEdge& e : edges) ++row_edges[e.row + 1];
+    for (std::int64_t g = 0; g < n_gt; ++g) row_edges[g + 1] += row_edges[g];
     std::array<std::int64_t, kA> frame_tp{};
     const std::vector<MatchedPair> chosen =
         workspace.MaxWeight(static_cast<int>(n_gt), static_cast<int>(n_tracks), edges);
     for (const MatchedPair& m : chosen) {
-      // The pair index of the chosen edge: edges are sorted by (row, col).
-      const auto it = std::lower_bound(
-          edges.begin(), edges.end(), m, [](const WeightedEdge& e, const MatchedPair& key) {
-            return e.row < key.row || (e.row == key.row && e.col < key.col);
-          });
-      const std::uint32_t k = edge_pair[it - edges.begin()];
-      const double similarity = pair_similarity[k];
+      std::uint32_t e = row_edges[m.row];
+      while (edges[e].col != m.col) ++e;
+      const std::uint32_t k = edge_pair[e];
+      const double similarity = criterion.HotaSimilarity(seq.pairs[k].value);
       for (int a = 0; a < kA; ++a) {
         if (similarity >= r.alpha[a] - DBL_EPSILON) {
           ++frame_tp[a];

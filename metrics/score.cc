@@ -43,7 +43,7 @@ std::vector<GtRole> BaseRoles(const DetectionTable& gt, const ScoreConfig& confi
         by_class[c] = GtRole::kIgnored;
       }
     }
-    for (std::size_t k = 0; k < gt.rows.size(); ++k) roles[k] = by_class[gt.rows[k].class_id];
+    for (std::size_t k = 0; k < gt.rows.size(); ++k) roles[k] = by_class[gt.rows.class_id[k]];
     return roles;
   }
   if (config.convention == Convention::kClear) {
@@ -187,28 +187,32 @@ ScoreReport Score(const DetectionTable& gt, const DetectionTable& tracks, const 
       throw InputError(gt.path + ": no in_roi column; expected it for --roi gt");
     }
     for (std::size_t k = 0; k < gt.rows.size(); ++k) {
-      if (roles[k] == GtRole::kScored && gt.rows[k].in_roi == 0) roles[k] = GtRole::kIgnored;
+      if (roles[k] == GtRole::kScored && gt.rows.in_roi[k] == 0) roles[k] = GtRole::kIgnored;
     }
   } else if (config.roi == RoiSource::kPolygon) {
     // RequireSpace has checked that both files have what `space` compares.
     polygon = config.roi_polygon;
     for (std::size_t k = 0; k < gt.rows.size(); ++k) {
-      if (roles[k] == GtRole::kScored && !InsidePolygon(*polygon, RoiPoint(gt.rows[k], space))) {
+      if (roles[k] == GtRole::kScored && !InsidePolygon(*polygon, RoiPoint(gt.rows, k, space))) {
         roles[k] = GtRole::kIgnored;
       }
     }
   }
 
-  std::vector<std::vector<GtRole>> roles_per_set{roles};
   const bool has_visibility = !gt.returns_columns.empty() || !gt.pixels_columns.empty() ||
                               gt.has_visibility_ratio;
+  std::vector<std::vector<GtRole>> roles_per_set;
+  roles_per_set.push_back(std::move(roles));
   if (has_visibility) {
-    std::vector<GtRole> observable = roles;
-    for (std::size_t k = 0; k < gt.rows.size(); ++k) {
-      const Detection& d = gt.rows[k];
-      const bool seen = (d.returns >= 0 && d.returns >= config.min_returns) ||
-                        (d.pixels >= 0 && d.pixels >= config.min_pixels) ||
-                        (d.visibility > config.visibility_above);  // false when NaN
+    std::vector<GtRole> observable = roles_per_set[0];
+    const DetectionRows& rows = gt.rows;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      // An empty column is a file without it: Detection's -1 and NaN, never seen.
+      const bool seen =
+          (!rows.returns.empty() && rows.returns[k] >= 0 &&
+           rows.returns[k] >= config.min_returns) ||
+          (!rows.pixels.empty() && rows.pixels[k] >= 0 && rows.pixels[k] >= config.min_pixels) ||
+          (!rows.visibility.empty() && rows.visibility[k] > config.visibility_above);
       if (observable[k] == GtRole::kScored && !seen) observable[k] = GtRole::kIgnored;
     }
     roles_per_set.push_back(std::move(observable));

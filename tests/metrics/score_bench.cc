@@ -2,7 +2,7 @@
 // truth (every gt.csv column, two laser visibility columns) and a tracker's output
 // (noisy positions, misses, false positives, identity changes), scored as
 // `footfall score` does: read both files, score "all" and "observable" under the
-// chosen convention, write the JSON. Figures in docs/metrics.md.
+// chosen convention, write the JSON. Figures in docs/benchmarks.md ("Metrics").
 //
 // The files are written once to $FOOTFALL_BENCH_DIR (kept, so that the real
 // command can be timed on them: footfall score DIR/gt_1m.csv DIR/tracks_1m.csv)
@@ -106,7 +106,7 @@ void BM_ReadGroundTruth1M(benchmark::State& state) {
   const BenchFiles& f = Files();
   for (auto _ : state) {
     DetectionTable gt = ReadDetections(f.gt, TableRole::kGroundTruth);
-    benchmark::DoNotOptimize(gt.rows.data());
+    benchmark::DoNotOptimize(gt.rows.frame.data());
   }
   state.SetItemsProcessed(state.iterations() * kObjects * kFrames);
 }
