@@ -19,6 +19,11 @@ double Sign(Side side) { return side == Side::kLeft ? 1.0 : -1.0; }
 
 Eigen::Vector2d Direction(double yaw_rad) { return {std::cos(yaw_rad), std::sin(yaw_rad)}; }
 Eigen::Vector2d LeftOf(double yaw_rad) { return {-std::sin(yaw_rad), std::cos(yaw_rad)}; }
+// The unit vector along v; +x for the zero vector, as the angle atan2(0, 0) = 0 gives.
+Eigen::Vector2d UnitOrX(const Eigen::Vector2d& v) {
+  const double n = v.norm();
+  return n > 0.0 ? Eigen::Vector2d(v / n) : Eigen::Vector2d::UnitX();
+}
 
 // Into (-pi, pi].
 double Wrap(double angle_rad) {
@@ -98,11 +103,16 @@ Eigen::Vector2d Gait::PathVelocity(double t_s) const {
   return path_.VelocityAt(std::min(t_s, path_.valid_until_s()));
 }
 
-double Gait::BlendedHeading(const Eigen::Vector2d& v_W, double rest_yaw_rad) const {
+Eigen::Vector2d Gait::BlendedDirection(const Eigen::Vector2d& v_W,
+                                       const Eigen::Vector2d& rest_W) const {
   // Adding the rest direction with a weight that reaches zero at
   // heading_min_speed_mps keeps the heading continuous through stops and starts.
   const double slack = std::max(0.0, config_.heading_min_speed_mps - v_W.norm());
-  const Eigen::Vector2d d = v_W + slack * Direction(rest_yaw_rad);
+  return v_W + slack * rest_W;
+}
+
+double Gait::BlendedHeading(const Eigen::Vector2d& v_W, double rest_yaw_rad) const {
+  const Eigen::Vector2d d = BlendedDirection(v_W, Direction(rest_yaw_rad));
   return Wrap(std::atan2(d.y(), d.x()));
 }
 
@@ -296,22 +306,27 @@ GaitPose Gait::PoseAt(double t_s) const {
   }
   pose.phase = phase - std::floor(phase);
 
+  // The feet's mean direction as a unit vector, and the heading's, without the
+  // angles in between: this runs for every person at every query.
   const Eigen::Vector2d feet_direction =
-      Direction(pose.feet[0].heading_rad) + Direction(pose.feet[1].heading_rad);
-  pose.heading_rad = BlendedHeading(pose.v_W, std::atan2(feet_direction.y(), feet_direction.x()));
+      UnitOrX(Direction(pose.feet[0].heading_rad) + Direction(pose.feet[1].heading_rad));
+  const Eigen::Vector2d forward = UnitOrX(BlendedDirection(pose.v_W, feet_direction));
+  pose.heading_rad = Wrap(std::atan2(forward.y(), forward.x()));
 
   // Arms swing against the legs: each shoulder follows half the difference of the
   // two legs' fore-aft angles (ankle against hip), scaled by arm_swing_ratio.
-  const Eigen::Vector2d forward = Direction(pose.heading_rad);
-  std::array<double, 2> leg_angle{};
-  for (int i = 0; i < 2; ++i) {
-    const double ahead_m = (pose.feet[i].p_W.head<2>() - pose.p_W).dot(forward);
-    leg_angle[i] = std::atan2(ahead_m, leg_vertical_m_);
-  }
-  for (int i = 0; i < 2; ++i) {
-    pose.shoulder_flexion_rad[i] =
-        config_.arm_swing_ratio * 0.5 * (leg_angle[1 - i] - leg_angle[i]);
-  }
+  // With a_i = ahead_i / L both angles lie in (-pi/2, pi/2), so their difference
+  // is atan2(L (a_r - a_l), L^2 + a_l a_r), one arctangent for two.
+  std::array<double, 2> ahead_m{};
+  for (int i = 0; i < 2; ++i) ahead_m[i] = (pose.feet[i].p_W.head<2>() - pose.p_W).dot(forward);
+  const double l = leg_vertical_m_;
+  const double right_minus_left = std::atan2(
+      l * (ahead_m[Index(Side::kRight)] - ahead_m[Index(Side::kLeft)]),
+      l * l + ahead_m[0] * ahead_m[1]);
+  pose.shoulder_flexion_rad[Index(Side::kLeft)] =
+      config_.arm_swing_ratio * 0.5 * right_minus_left;
+  pose.shoulder_flexion_rad[Index(Side::kRight)] =
+      -pose.shoulder_flexion_rad[Index(Side::kLeft)];
   pose.elbow_flexion_rad = config_.elbow_flexion_deg * kPi / 180.0;
   return pose;
 }

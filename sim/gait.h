@@ -2,12 +2,12 @@
 
 #include <array>
 #include <cstdint>
-#include <deque>
 
 #include <Eigen/Core>
 
 #include "base/archive.h"
 #include "sim/body_shape.h"
+#include "sim/sliding_vector.h"
 #include "sim/trajectory.h"
 
 namespace footfall {
@@ -245,6 +245,9 @@ class Gait {
   Eigen::Vector2d PathVelocity(double t_s) const;
   // Heading direction from velocity v, blending into `rest_yaw_rad` when slow.
   double BlendedHeading(const Eigen::Vector2d& v_W, double rest_yaw_rad) const;
+  // The direction whose angle BlendedHeading gives, not normalised; `rest_W` is
+  // the unit vector of the rest yaw.
+  Eigen::Vector2d BlendedDirection(const Eigen::Vector2d& v_W, const Eigen::Vector2d& rest_W) const;
   Placement Target(Side foot, double t_s, double rest_yaw_rad) const;
   bool TryInitialize();
   void Plan();
@@ -265,7 +268,7 @@ class Gait {
   Side first_foot_;
 
   Trajectory path_;
-  std::deque<Step> steps_;
+  SlidingVector<Step> steps_;
   bool initialized_{false};
   bool walking_{false};
   // Standing: polls are at poll_origin_s_ + k * standing_poll_s.

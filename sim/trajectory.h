@@ -1,8 +1,8 @@
 #pragma once
 
-#include <deque>
-
 #include <Eigen/Core>
+
+#include "sim/sliding_vector.h"
 
 namespace footfall {
 
@@ -80,7 +80,7 @@ class Trajectory {
   // Index of the segment [t_i, t_{i+1}] holding t (the last one for t at its end).
   std::size_t SegmentOf(double t_s) const;
 
-  std::deque<Sample> samples_;
+  SlidingVector<Sample> samples_;
   bool ended_{false};
 };
 

@@ -130,6 +130,7 @@ void World::Ingest() {
 std::vector<AgentState> World::StateAt(double t_s) const {
   FOOTFALL_CHECK(t_s <= advanced_to_s_);
   std::vector<AgentState> states;
+  states.reserve(agents_.size());
   for (const auto& [id, agent] : agents_) {
     if (agent->PresentAt(t_s)) states.push_back(StateOf(id, *agent, t_s));
   }

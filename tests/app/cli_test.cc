@@ -72,5 +72,20 @@ TEST(CliTest, TrackerNeedsSensorsOfItsInputType) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
+TEST(CliTest, BenchSimTimesEachStageAfterTheWarmUp) {
+  Result r = RunFootfall("bench sim scenarios/ci_crowd/scenario.yaml --warmup-s 5 --set duration_s=8");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("3 s timed after 5 s of warm-up, SUMO step 0.1 s"));
+  for (const char* stage :
+       {"crowd (libsumo) alone", "crowd + trajectories, gait", "crowd + gait + every mesh"}) {
+    EXPECT_THAT(r.output, HasSubstr(stage));
+  }
+  EXPECT_THAT(r.output, HasSubstr("person-s/CPU-s"));
+  r = RunFootfall("bench sim scenarios/ci_crowd/scenario.yaml --warmup-s 8 --set duration_s=8");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output,
+              HasSubstr("--warmup-s 8: expected less than the scenario's duration_s, 8"));
+}
+
 }  // namespace
 }  // namespace footfall
