@@ -5,7 +5,7 @@
 namespace footfall {
 namespace {
 
-Tracklet Piece(int window, Eigen::Vector2d begin, Eigen::Vector2d end) {
+Tracklet Piece(int window, Eigen::Vector2d begin, Eigen::Vector2d end, int inliers = 20) {
   Tracklet t{.window = window,
              .t_begin_s = 0.5 * window,
              .t_end_s = 0.5 * (window + 1),
@@ -13,14 +13,30 @@ Tracklet Piece(int window, Eigen::Vector2d begin, Eigen::Vector2d end) {
              .end_W = end,
              .delta_energy = -100,
              .inliers = {},
-             .num_inliers = 0,
+             .num_inliers = inliers,
              .track_id = 0};
-  // Inliers on the segment, 20 per window.
-  for (int i = 0; i < 20; ++i) {
-    const double u = (i + 0.5) / 20;
+  // Inliers on the segment.
+  for (int i = 0; i < inliers; ++i) {
+    const double u = (i + 0.5) / inliers;
     t.inliers.push_back({.p_W = begin + u * (end - begin), .t_s = t.t_begin_s + 0.5 * u});
   }
   return t;
+}
+
+// The end of a least-squares line through n points has a variance in 1/n:
+// the better-seen tracklet moves less. 300 and 100 inliers, endpoints 0.4 m
+// apart: the weighted one is 0.1 m from the first, 0.3 m from the second; the
+// paper's middle is 0.2 m from each, and what equal tracklets get either way.
+TEST(MergedEndpointTest, WeightsTheEndpointsByTheirInliers) {
+  const Tracklet a = Piece(0, {0.0, 0.0}, {0.5, 0.0}, 300);
+  const Tracklet b = Piece(1, {0.5, 0.4}, {1.0, 0.4}, 100);
+  const Tracklet b_alike = Piece(1, {0.5, 0.4}, {1.0, 0.4}, 300);
+  const SdatConfig weighted;
+  SdatConfig midpoint;
+  midpoint.endpoint_merge = "midpoint";
+  EXPECT_TRUE(MergedEndpoint(a, b, weighted).isApprox(Eigen::Vector2d(0.5, 0.1)));
+  EXPECT_TRUE(MergedEndpoint(a, b, midpoint).isApprox(Eigen::Vector2d(0.5, 0.2)));
+  EXPECT_TRUE(MergedEndpoint(a, b_alike, weighted).isApprox(Eigen::Vector2d(0.5, 0.2)));
 }
 
 // Two people whose paths cross at the window boundary 0.1 m apart: one going
@@ -53,6 +69,23 @@ TEST(SelectLinksTest, MaximisesTheTotalNotTheBestSingleLink) {
   ASSERT_EQ(chosen.size(), 2u);
   EXPECT_EQ(chosen[0].to, 0);
   EXPECT_EQ(chosen[1].from, 1);
+}
+
+// 150 copies of the case above, for tracklets 2k, 2k + 1 of each window: the
+// copies share no tracklet, so the best set is the best set of each, 300 links.
+// As one graph (450 vertices, each compatible with all but two or three
+// others) Cliquer's search does not end in reasonable time; searched one
+// conflict component at a time it is immediate.
+TEST(SelectLinksTest, SearchesIndependentGroupsOneByOne) {
+  std::vector<Link> candidates;
+  for (int k = 0; k < 150; ++k) {
+    candidates.push_back({2 * k, 2 * k, -30.0});
+    candidates.push_back({2 * k, 2 * k + 1, -35.0});
+    candidates.push_back({2 * k + 1, 2 * k + 1, -30.0});
+  }
+  const std::vector<Link> chosen = SelectLinks(candidates);
+  ASSERT_EQ(chosen.size(), 300u);
+  for (const Link& l : chosen) EXPECT_EQ(l.from, l.to);
 }
 
 SdatTrajectory Straight(int first_window, int last_window, Eigen::Vector2d p0, Eigen::Vector2d v) {

@@ -27,6 +27,8 @@ TEST(SdatConfigTest, RejectsBadValuesByName) {
               ThrowsMessage<InputError>(HasSubstr("detector")));
   EXPECT_THAT([] { ReadYamlText<SdatConfig>("nearest_point: {min_gap_s: 0}\n"); },
               ThrowsMessage<InputError>(HasSubstr("min_gap_s")));
+  EXPECT_THAT([] { ReadYamlText<SdatConfig>("endpoint_merge: mean\n"); },
+              ThrowsMessage<InputError>(HasSubstr("endpoint_merge")));
   EXPECT_THAT([] { ReadYamlText<SdatConfig>("window_s: 0.01\n"); },
               ThrowsMessage<InputError>(HasSubstr("window_s")));
   EXPECT_THAT([] { ReadYamlText<SdatConfig>("num_threads: -1\n"); },

@@ -5,13 +5,13 @@
 namespace footfall {
 namespace {
 
-// Eq. 5 at r_in = 0.25, r_out = 0.5, E_m = 1.
+// Eq. 5 at the defaults r_in = 0.1, r_out = 0.35, E_m = 1.
 TEST(SdatEnergyTest, TruncatedDataTermOfEquationFive) {
   const SdatEnergy e{SdatConfig{}};
   EXPECT_DOUBLE_EQ(e.PointEnergy(0.0), 0.0);
-  EXPECT_DOUBLE_EQ(e.PointEnergy(0.25), 0.0);
-  EXPECT_NEAR(e.PointEnergy(0.375), 0.25, 1e-12);  // ((0.375 - 0.25) / 0.25)^2
-  EXPECT_NEAR(e.PointEnergy(0.5), 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(e.PointEnergy(0.1), 0.0);
+  EXPECT_NEAR(e.PointEnergy(0.225), 0.25, 1e-12);  // ((0.225 - 0.1) / 0.25)^2
+  EXPECT_NEAR(e.PointEnergy(0.35), 1.0, 1e-12);
   EXPECT_DOUBLE_EQ(e.PointEnergy(5.0), 1.0);
 }
 

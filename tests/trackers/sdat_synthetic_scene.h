@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "sdat_ray_cast_2d.h"
 #include "sensors/stream/laser_return.h"
 #include "trackers/sdat/labelled_sweep.h"
 
@@ -88,26 +89,6 @@ struct SdatScene {
     HitLabel label;
   };
 
-  // Distance along the ray o + s d (|d| = 1) to the segment [a, b], if it meets it.
-  static std::optional<double> RaySegment(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
-                                          const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    const Eigen::Vector2d e = b - a;
-    const double den = d.x() * e.y() - d.y() * e.x();
-    if (std::abs(den) < 1e-12) return std::nullopt;
-    const Eigen::Vector2d w = a - o;
-    const double s = (w.x() * e.y() - w.y() * e.x()) / den;
-    const double u = (w.x() * d.y() - w.y() * d.x()) / den;
-    if (s <= 0.0 || u < 0.0 || u > 1.0) return std::nullopt;
-    return s;
-  }
-  static std::optional<double> RayCircle(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
-                                         const Eigen::Vector2d& c, double r) {
-    const Eigen::Vector2d w = c - o;
-    const double along = w.dot(d);
-    const double miss2 = w.squaredNorm() - along * along;
-    if (miss2 > r * r || along <= 0.0) return std::nullopt;
-    return along - std::sqrt(r * r - miss2);
-  }
   static void Consider(std::optional<double> s, HitLabel label, Hit* hit) {
     if (s && *s < hit->range_m) *hit = {*s, label};
   }

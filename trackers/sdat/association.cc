@@ -2,10 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
+#include "base/check.h"
 #include "trackers/sdat/max_weight_clique.h"
 
 namespace footfall {
+
+Eigen::Vector2d MergedEndpoint(const Tracklet& a, const Tracklet& b, const SdatConfig& config) {
+  if (config.endpoint_merge == "midpoint") return 0.5 * (a.end_W + b.begin_W);
+  FOOTFALL_CHECK(a.num_inliers + b.num_inliers > 0);
+  const double wa = a.num_inliers, wb = b.num_inliers;
+  return (wa * a.end_W + wb * b.begin_W) / (wa + wb);
+}
 
 std::vector<Link> ConsecutiveLinkCandidates(
     const std::vector<const Tracklet*>& ending,
@@ -20,7 +30,7 @@ std::vector<Link> ConsecutiveLinkCandidates(
     for (std::size_t k = 0; k < starting.size(); ++k) {
       const Tracklet& b = *starting[k];
       if ((a.end_W - b.begin_W).norm() > c.max_link_distance_m) continue;
-      const Eigen::Vector2d merged = 0.5 * (a.end_W + b.begin_W);
+      const Eigen::Vector2d merged = MergedEndpoint(a, b, c);
       if (!energy.SpeedAllowed(a.begin_W, merged, a.t_end_s - a.t_begin_s) ||
           !energy.SpeedAllowed(merged, b.end_W, b.t_end_s - b.t_begin_s)) {
         continue;
@@ -70,24 +80,66 @@ std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& en
   return links;
 }
 
-std::vector<Link> SelectLinks(const std::vector<Link>& candidates) {
-  std::vector<int> weights;
-  weights.reserve(candidates.size());
-  for (const Link& l : candidates) {
-    // Clamped so that the sum over any clique stays far inside an int.
-    const double w = std::clamp(-l.delta_energy * kWeightPerEnergy, 1.0, 1e6);
-    weights.push_back(static_cast<int>(std::lround(w)));
-  }
-  std::vector<std::pair<int, int>> edges;
-  for (std::size_t u = 0; u < candidates.size(); ++u) {
-    for (std::size_t v = u + 1; v < candidates.size(); ++v) {
-      if (candidates[u].from != candidates[v].from && candidates[u].to != candidates[v].to) {
-        edges.emplace_back(static_cast<int>(u), static_cast<int>(v));
-      }
+namespace {
+
+// Two links conflict when they share `from` or `to`. A set of compatible links
+// (a clique of the compatibility graph) is an independent set of the conflict
+// graph, so the best set is the union of the best sets of its connected
+// components. Cliquer's search grows exponentially with the graph, so each
+// component is searched on its own: the same optimum, and a window full of
+// false detections (Max-Distance on fences and trees: hundreds of candidates)
+// no longer makes one search of them all. Components in order of their first
+// candidate, candidates in increasing order.
+std::vector<std::vector<int>> ConflictComponents(const std::vector<Link>& candidates) {
+  std::vector<int> parent(candidates.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  const auto root = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::map<int, int> first_from, first_to;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const int u = static_cast<int>(i);
+    for (auto [first, key] : {std::pair{&first_from, candidates[i].from},
+                              std::pair{&first_to, candidates[i].to}}) {
+      const auto [it, inserted] = first->emplace(key, u);
+      if (!inserted) parent[root(u)] = root(it->second);
     }
   }
+  std::vector<std::vector<int>> components;
+  std::map<int, std::size_t> component_of_root;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const auto [it, inserted] = component_of_root.emplace(root(static_cast<int>(i)), components.size());
+    if (inserted) components.emplace_back();
+    components[it->second].push_back(static_cast<int>(i));
+  }
+  return components;
+}
+
+}  // namespace
+
+std::vector<Link> SelectLinks(const std::vector<Link>& candidates) {
   std::vector<Link> chosen;
-  for (int v : MaxWeightClique(weights, edges)) chosen.push_back(candidates[v]);
+  for (const std::vector<int>& component : ConflictComponents(candidates)) {
+    std::vector<int> weights;
+    weights.reserve(component.size());
+    for (int i : component) {
+      // Clamped so that the sum over any clique stays far inside an int.
+      const double w = std::clamp(-candidates[i].delta_energy * kWeightPerEnergy, 1.0, 1e6);
+      weights.push_back(static_cast<int>(std::lround(w)));
+    }
+    std::vector<std::pair<int, int>> edges;
+    for (std::size_t u = 0; u < component.size(); ++u) {
+      for (std::size_t v = u + 1; v < component.size(); ++v) {
+        const Link& a = candidates[component[u]];
+        const Link& b = candidates[component[v]];
+        if (a.from != b.from && a.to != b.to) {
+          edges.emplace_back(static_cast<int>(u), static_cast<int>(v));
+        }
+      }
+    }
+    for (int v : MaxWeightClique(weights, edges)) chosen.push_back(candidates[component[v]]);
+  }
   std::sort(chosen.begin(), chosen.end(), [](const Link& a, const Link& b) {
     return a.from != b.from ? a.from < b.from : a.to < b.to;
   });

@@ -16,11 +16,18 @@ struct Link {
   double delta_energy{0.0};
 };
 
+/// The control point where tracklet a (window c) and its continuation b
+/// (window c+1) meet: a.end_W and b.begin_W weighted by their inlier counts,
+/// or their middle (config.endpoint_merge; docs/sdat.md says why).
+/// @pre a.num_inliers + b.num_inliers > 0 for "inlier_weighted".
+Eigen::Vector2d MergedEndpoint(const Tracklet& a, const Tracklet& b, const SdatConfig& config);
+
 /// Tracklet association between consecutive windows (Xiao et al. 2016, Sec.
 /// 3.3.2). For every tracklet a of window c (`ending`) and k of window c+1
 /// (`starting`) whose endpoints x_b = a.end_W and x_k = k.begin_W lie within
-/// max_link_distance_m, the endpoints are merged at x_bk = (x_b + x_k) / 2 and
-/// the change of Eq. 6 is computed: the data terms of both tracklets' own
+/// max_link_distance_m, the endpoints are merged at x_bk (MergedEndpoint;
+/// the paper's (x_b + x_k) / 2 with endpoint_merge "midpoint") and the change
+/// of Eq. 6 is computed: the data terms of both tracklets' own
 /// inliers against the moved segments, minus lambda_traj (one trajectory
 /// fewer), plus the smoothness term at x_bk and its change at a's start (when
 /// a's trajectory has a control point before it, `before[i]`). Only links
@@ -47,7 +54,11 @@ std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& en
 /// graph with one vertex per candidate, weighted by its energy reduction, and
 /// an edge between two candidates that share neither `from` nor `to` (so no
 /// track splits or merges). Weights are -dE in units of 1/kWeightPerEnergy E_m,
-/// rounded, in [1, 1e6]. Returns the chosen links sorted by (from, to).
+/// rounded, in [1, 1e6]. Candidates that share no tracklet, even through
+/// others, are searched apart (one Cliquer call per connected component of
+/// the conflict graph): the same optimum, without a search that grows
+/// exponentially with every candidate of the window. Returns the chosen links
+/// sorted by (from, to).
 std::vector<Link> SelectLinks(const std::vector<Link>& candidates);
 
 inline constexpr double kWeightPerEnergy = 100.0;

@@ -173,7 +173,7 @@ void SdatTracker::Associate(int c, std::vector<Tracklet> found) {
            SelectLinks(ConsecutiveLinkCandidates(ending, before, starting, energy_))) {
         Tracklet& a = tracklets_[current[link.from]];
         Tracklet& b = tracklets_[previous_[link.to]];
-        const Eigen::Vector2d merged = 0.5 * (a.end_W + b.begin_W);
+        const Eigen::Vector2d merged = MergedEndpoint(a, b, config_);
         a.end_W = merged;
         b.begin_W = merged;
         const int x_key = trajectory_of_.at(current[link.from]);

@@ -44,7 +44,7 @@ struct SdatStats {
 ///  3. per window, as soon as it is complete, RANSAC tracklets
 ///     (ExtractTracklets, Sec. 3.3.1);
 ///  4. association with the previous window's tracklets by a maximum-weight
-///     clique (Sec. 3.3.2), endpoints merged at their midpoint, then the
+///     clique (Sec. 3.3.2), endpoints merged (MergedEndpoint), then the
 ///     semi-global pass linking trajectories across up to max_gap_windows
 ///     empty windows;
 ///  5. at the end, trajectories whose energy (Eq. 6) is not negative, that
