@@ -31,7 +31,7 @@ void RegressionTolerance::Serialize(Archive& a) {
 
 void RegressionCase::Serialize(Archive& a) {
   a.Visit("scenario", &scenario);
-  a.VisitChoice("tracker", &tracker, {"sdat", "cui_laser", "cui_fusion"});
+  a.VisitChoice("tracker", &tracker, {"sdat", "cui_laser", "cui_fusion", "cui_vision"});
   a.Visit("mota", &mota, AtLeast(-1e9));
   a.Visit("id_switches", &id_switches, NonNegative());
   a.Visit("idf1", &idf1, Between(0, 1));

@@ -32,6 +32,15 @@ void WriteJson(const std::filesystem::path& file, const nlohmann::ordered_json& 
 // How long the world keeps its past during a run (the cameras' exposure).
 constexpr double kHistoryS = 1.0;
 
+// A score, or "undefined" where metrics.json has null: MOTA without ground
+// truth in the region of interest, MOTP without a single match.
+std::string ScoreText(double value, const char* unit) {
+  if (!std::isfinite(value)) return "undefined";
+  std::ostringstream s;
+  s << value << unit;
+  return s.str();
+}
+
 // Scores the run's tracks against its ground truth as `footfall score` does by
 // default (CLEAR MOT at 0.5 m, region of interest from gt.csv's in_roi), into
 // metrics.json; returns the one-line summary.
@@ -48,10 +57,9 @@ std::string ScoreRun(const std::filesystem::path& dir) {
   AtomicFile out(dir / "metrics.json");
   out.stream() << ScoreReportJson(report);
   out.Commit();
-  std::ostringstream line;
-  line << "MOTA " << report.all.clear.mota << ", MOTP " << report.all.clear.motp
-       << " m, IDF1 " << report.all.identity.idf1;
-  return line.str();
+  return "MOTA " + ScoreText(report.all.clear.mota, "") + ", MOTP " +
+         ScoreText(report.all.clear.motp, " m") + ", IDF1 " +
+         ScoreText(report.all.identity.idf1, "");
 }
 
 }  // namespace

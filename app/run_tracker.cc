@@ -20,14 +20,17 @@ RunTracker::RunTracker(const Scenario& scenario) {
                                           DeriveRng(scenario.seed, "tracker/sdat")());
   } else if (scenario.tracker.type == "cui_laser") {
     cui_ = std::make_unique<CuiLaserTracker>(scenario.tracker.cui_laser);
-  } else if (scenario.tracker.type == "cui_fusion") {
+  } else if (scenario.tracker.type == "cui_fusion" || scenario.tracker.type == "cui_vision") {
+    const CuiFusionSources sources = scenario.tracker.type == "cui_fusion"
+                                         ? CuiFusionSources::kLaserAndVision
+                                         : CuiFusionSources::kVisionOnly;
     // TrackerInputs gives it exactly one camera.
     for (int i : TrackerInputs(scenario)) {
       const SensorSpec& spec = scenario.sensors[i];
       if (spec.type != "camera") continue;
       fusion_ = std::make_unique<CuiFusionTracker>(
           scenario.tracker.cui_laser, scenario.tracker.cui_fusion,
-          MakeCameraCalibration(spec.camera, spec.pose.ToIsometry()));
+          MakeCameraCalibration(spec.camera, spec.pose.ToIsometry()), sources);
     }
   }
 }

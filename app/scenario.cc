@@ -28,11 +28,11 @@ void SensorSpec::Serialize(Archive& a) {
 }
 
 void TrackerSpec::Serialize(Archive& a) {
-  a.VisitChoice("type", &type, {"none", "sdat", "cui_laser", "cui_fusion"});
+  a.VisitChoice("type", &type, {"none", "sdat", "cui_laser", "cui_fusion", "cui_vision"});
   a.Visit("sensors", &sensors);
   if (type == "sdat") sdat.Serialize(a);
-  if (type == "cui_laser" || type == "cui_fusion") cui_laser.Serialize(a);
-  if (type == "cui_fusion") cui_fusion.Serialize(a);
+  if (type == "cui_laser" || type == "cui_fusion" || type == "cui_vision") cui_laser.Serialize(a);
+  if (type == "cui_fusion" || type == "cui_vision") cui_fusion.Serialize(a);
 }
 
 namespace {
@@ -40,7 +40,7 @@ namespace {
 // The sensor types a tracker reads.
 std::vector<std::string> InputTypes(const std::string& tracker_type) {
   if (tracker_type == "sdat") return {"hdl64e"};
-  if (tracker_type == "cui_fusion") return {"lda", "camera"};
+  if (tracker_type == "cui_fusion" || tracker_type == "cui_vision") return {"lda", "camera"};
   return {"lda"};
 }
 
@@ -93,8 +93,8 @@ std::vector<int> TrackerInputs(const TrackerSpec& tracker, const std::vector<Sen
       a->FailAt("tracker", "a " + tracker.type + " tracker needs a sensor of type " + type);
     }
     if (a && type == "camera" && n > 1) {
-      a->FailAt("tracker", "a cui_fusion tracker reads exactly one camera (name one in "
-                           "tracker.sensors)");
+      a->FailAt("tracker", "a " + tracker.type +
+                               " tracker reads exactly one camera (name one in tracker.sensors)");
     }
   }
   if (a && tracker.type == "sdat" && inputs.size() != 1) {

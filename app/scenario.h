@@ -52,15 +52,16 @@ struct SensorSpec {
 /// `footfall run`, on which sensors, with its own keys beside (docs/sdat.md,
 /// docs/cui.md). `none` runs no tracker.
 struct TrackerSpec {
-  /// none, sdat (HDL-64E), cui_laser (LD-A) or cui_fusion (LD-A and one camera).
+  /// none, sdat (HDL-64E), cui_laser (LD-A), cui_fusion (LD-A and one camera) or
+  /// cui_vision (the same inputs, vision-only: CuiFusionSources::kVisionOnly).
   std::string type{"none"};
   /// Names of the sensors it reads, separated by spaces; empty: every sensor of
-  /// its input type (SDAT: exactly one HDL-64E; cui_fusion: every LD-A and the
-  /// first camera).
+  /// its input type (SDAT: exactly one HDL-64E; cui_fusion and cui_vision: every
+  /// LD-A and the first camera).
   std::string sensors;
   SdatConfig sdat;           ///< Read and written when type is sdat.
-  CuiLaserConfig cui_laser;  ///< Read and written when type is cui_laser or cui_fusion.
-  CuiFusionConfig cui_fusion;  ///< Read and written when type is cui_fusion.
+  CuiLaserConfig cui_laser;  ///< Read and written when type is cui_laser, cui_fusion, cui_vision.
+  CuiFusionConfig cui_fusion;  ///< Read and written when type is cui_fusion or cui_vision.
   void Serialize(Archive& a);
 };
 

@@ -84,7 +84,9 @@ std::vector<Track> RunFusion(const TrackCuiOptions& o, const TrackCuiConfig& con
   timing.start_s = o.video_start_s;
   timing.fps = o.video_fps;
   VideoReader video(o.video, "camera", timing);
-  CuiFusionTracker tracker(config.laser, config.fusion, calibration.calibration);
+  CuiFusionTracker tracker(
+      config.laser, config.fusion, calibration.calibration,
+      o.vision_only ? CuiFusionSources::kVisionOnly : CuiFusionSources::kLaserAndVision);
   std::size_t next_scan = 0;
   for (std::optional<CameraImage> image = video.Next(); image; image = video.Next()) {
     while (next_scan < scans.size() && scans[next_scan].t_end_s <= image->t_s) {
@@ -104,6 +106,9 @@ int RunTrackCui(const TrackCuiOptions& o) {
   if (o.video.empty() != o.camera_calibration.empty()) {
     throw InputError("track cui: --video and --camera-calibration go together (the fusion "
                      "needs both)");
+  }
+  if (o.vision_only && o.video.empty()) {
+    throw InputError("track cui: --vision-only needs --video and --camera-calibration");
   }
   const std::vector<LaserScan> scans = LoadScans(o);
   TrackCuiConfig config;
@@ -138,7 +143,10 @@ int RunTrackCui(const TrackCuiOptions& o) {
   out.Commit();
   std::cout << "track cui: " << scans.size() << " scans over " << scans.back().t_end_s
             << " s, frame rate " << config.laser.frame_rate_hz << " Hz";
-  if (config.with_video) std::cout << ", " << frames << " video frames (laser + vision fusion)";
+  if (config.with_video) {
+    std::cout << ", " << frames << " video frames ("
+              << (o.vision_only ? "vision only" : "laser + vision fusion") << ")";
+  }
   std::cout << ": " << tracks.size() << " tracks -> "
             << (std::filesystem::path(o.out) / "tracks.csv").string() << "\n";
   return static_cast<int>(tracks.size());
@@ -163,6 +171,8 @@ void AddTrackCuiCommand(CLI::App& track) {
                   "Time of the video's first frame on the scans' clock (default 0)");
   cmd->add_option("--video-fps", options->video_fps,
                   "Frames per second (default: the rate the file declares)");
+  cmd->add_flag("--vision-only", options->vision_only,
+               "With --video: the vision-only variant (the laser only detects new people)");
   cmd->add_option("--rate", options->rate_hz,
                   "tracks.csv frame rate in Hz (default: the tracker's; give a ground truth's "
                   "rate, e.g. 10 for footfall's gt.csv, to score against it)")

@@ -8,12 +8,13 @@
 namespace footfall {
 
 /// `footfall track cui (--bag FILE [--topic T] | --scan-log FILE...) [--video
-/// FILE --camera-calibration FILE [--video-start-s S] [--video-fps F]] [--config
+/// FILE --camera-calibration FILE [--video-start-s S] [--video-fps F] [--vision-only]] [--config
 /// cui.yaml] [--set key=value]... --out DIR`: runs the tracker of Cui et al. 2005
 /// (trackers/cui, docs/cui.md) on recorded scans, without the simulator: a ROS 1
 /// bag of sensor_msgs/LaserScan (one scanner, in its own frame) or footfall's own
 /// LD-A scan logs (one file per scanner, world frame); laser-only, or with a
-/// video and its camera's calibration (pose included) the laser + vision fusion.
+/// video and its camera's calibration (pose included) the laser + vision fusion,
+/// or with --vision-only its vision-only variant (CuiFusionSources::kVisionOnly).
 /// Writes DIR/tracks.csv (docs/formats.md, sampled at --rate, by default the
 /// tracker's frame rate, over the recording) and DIR/cui.yaml (the resolved configuration). Unless
 /// the configuration sets frame_rate_hz, it is the first scanner's scan rate.
@@ -30,6 +31,7 @@ struct TrackCuiOptions {
   std::string camera_calibration{};      ///< --camera-calibration
   double video_start_s{0.0};             ///< --video-start-s
   std::optional<double> video_fps{};     ///< --video-fps
+  bool vision_only{false};               ///< --vision-only
   std::optional<double> rate_hz{};       ///< --rate (default: the tracker's frame rate)
   std::string config{};                  ///< --config
   std::vector<std::string> overrides{};  ///< --set

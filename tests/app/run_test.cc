@@ -111,6 +111,17 @@ TEST_F(RunTest, TrackerAndCameraRunWithTheSensors) {
   EXPECT_EQ(seen, 2);
 }
 
+TEST_F(RunTest, ScoresWithoutGroundTruthInTheRegionAreUndefined) {
+  // A region of interest away from the walkers: MOTA divides by zero objects.
+  Scenario s = LoadScenario(
+      "scenarios/ci_close_crossing/scenario.yaml",
+      {"duration_s=4", "tracker={type: cui_laser}", "roi=[[50, 50], [51, 50], [51, 51]]",
+       "sensors=[{name: floor_scanner, type: lda, pose: {position_m: [0, -5, 0.16], yaw_deg: 90}}]"});
+  const RunSummary summary = RunInto(s, "a");
+  EXPECT_THAT(summary.score, HasSubstr("MOTA undefined, MOTP undefined"));
+  EXPECT_THAT(Read(root_ / "a" / "metrics.json"), HasSubstr("\"mota\": null"));
+}
+
 TEST_F(RunTest, ResolvedScenarioRepeatsTheRun) {
   RunInto(LoadScenario("tests/data/scenarios/plaza_small.yaml"), "first");
   RunInto(LoadScenario(root_ / "first" / "scenario.yaml"), "again");

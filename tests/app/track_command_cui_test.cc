@@ -117,6 +117,8 @@ TEST(TrackCuiCommandTest, BadInputIsAnInputError) {
               ThrowsMessage<InputError>(HasSubstr("either --bag FILE or --scan-log FILE")));
   EXPECT_THAT([] { RunTrackCui({.bag = "a.bag", .scan_logs = {"b.csv"}, .out = "x"}); },
               ThrowsMessage<InputError>(HasSubstr("not both")));
+  EXPECT_THAT([] { RunTrackCui({.bag = "a.bag", .vision_only = true, .out = "x"}); },
+              ThrowsMessage<InputError>(HasSubstr("--vision-only needs --video")));
   EXPECT_THAT([] { RunTrackCui({.bag = "no/such.bag", .out = "x"}); },
               ThrowsMessage<InputError>(HasSubstr("no/such.bag: no such file")));
   const std::filesystem::path bag = RealData("leg_tracker_2d_laser/positive_1.bag");

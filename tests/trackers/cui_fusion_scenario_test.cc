@@ -58,19 +58,20 @@ struct Scene {
   const char* sensors;  // the scene's LD-A plus a camera behind it, raised and tilted down
 };
 
+const Scene kScenes[] = {
+    {"occlusion", "scenarios/ci_occlusion/scenario.yaml",
+     "[{name: floor_scanner, type: lda, pose: {position_m: [0, 0, 0.16], yaw_deg: 90}, record: "
+     "false},"
+     " {name: cam, type: camera, pose: {position_m: [0, -6, 5], yaw_deg: 90, pitch_deg: 30}}]"},
+    {"close crossing", "scenarios/ci_close_crossing/scenario.yaml",
+     "[{name: floor_scanner, type: lda, pose: {position_m: [0, -5, 0.16], yaw_deg: 90}, record: "
+     "false},"
+     " {name: cam, type: camera, pose: {position_m: [0, -12, 5], yaw_deg: 90, pitch_deg: 25}}]"},
+};
+
 TEST(CuiFusionScenarioTest, FusionLinksTheFragmentsOfTheLaserOnlyTracker) {
-  const Scene scenes[] = {
-      {"occlusion", "scenarios/ci_occlusion/scenario.yaml",
-       "[{name: floor_scanner, type: lda, pose: {position_m: [0, 0, 0.16], yaw_deg: 90}, record: "
-       "false},"
-       " {name: cam, type: camera, pose: {position_m: [0, -6, 5], yaw_deg: 90, pitch_deg: 30}}]"},
-      {"close crossing", "scenarios/ci_close_crossing/scenario.yaml",
-       "[{name: floor_scanner, type: lda, pose: {position_m: [0, -5, 0.16], yaw_deg: 90}, record: "
-       "false},"
-       " {name: cam, type: camera, pose: {position_m: [0, -12, 5], yaw_deg: 90, pitch_deg: 25}}]"},
-  };
   int laser_fragments = 0, fused_fragments = 0;
-  for (const Scene& scene : scenes) {
+  for (const Scene& scene : kScenes) {
     const Figures laser = RunAndScore(scene.file, scene.sensors, "cui_laser");
     const Figures fused = RunAndScore(scene.file, scene.sensors, "cui_fusion");
     Print(scene.name, "laser only", laser);
@@ -89,6 +90,24 @@ TEST(CuiFusionScenarioTest, FusionLinksTheFragmentsOfTheLaserOnlyTracker) {
     fused_fragments += fused.fragmentations;
   }
   EXPECT_LT(fused_fragments, laser_fragments);
+}
+
+// The vision-only variant on the same scenes: mean-shift alone loses people
+// (P_M under the 0.7 acceptance while one walks behind the other, look-alike
+// floor), so the laser announces them again as new objects. Measured (seed 1):
+// occlusion 11 tracks, MOTA 0.411, 9 switches, 16 fragmentations, IDF1 0.305;
+// close crossing 10 tracks, 0.202, 7, 7, 0.302. Fusion does better than
+// either sensor alone.
+TEST(CuiFusionScenarioTest, VisionAloneBreaksWhereTheFusionHolds) {
+  for (const Scene& scene : kScenes) {
+    const Figures vision = RunAndScore(scene.file, scene.sensors, "cui_vision");
+    const Figures fused = RunAndScore(scene.file, scene.sensors, "cui_fusion");
+    Print(scene.name, "vision only", vision);
+    EXPECT_GT(vision.tracks, fused.tracks) << scene.name;
+    EXPECT_GT(vision.fragmentations, fused.fragmentations) << scene.name;
+    EXPECT_GT(vision.id_switches, fused.id_switches) << scene.name;
+    EXPECT_LT(vision.idf1, fused.idf1) << scene.name;
+  }
 }
 
 TEST(CuiFusionScenarioTest, ReadsTheLdasAndExactlyOneCamera) {

@@ -20,9 +20,10 @@ constexpr double kSameTimeS = 1e-6;
 }  // namespace
 
 CuiFusionTracker::CuiFusionTracker(const CuiLaserConfig& laser, const CuiFusionConfig& fusion,
-                                   const CameraCalibration& camera)
+                                   const CameraCalibration& camera, CuiFusionSources sources)
     : config_(fusion),
       camera_(camera),
+      sources_(sources),
       laser_(laser, [this](const LaserFrame& frame) { laser_frames_.push_back(frame); }) {}
 
 void CuiFusionTracker::AddScan(const LaserScan& scan) {
@@ -103,8 +104,12 @@ void CuiFusionTracker::Step(const CameraImage& image, const LaserFrame& laser) {
     const std::optional<Eigen::Vector2d> vision_W =
         vision ? std::optional(vision->ground_W) : std::nullopt;
     const double score = vision ? vision->score : 0.0;
-    FusionConfidence c = o.filter.Correct(laser_W, vision_W, score);
-    if (laser_W && vision_W && c.laser < config_.laser_conflict_confidence &&
+    // The laser result fuses only in the paper's variant; vision-only still
+    // takes the appearance model where the laser trajectory stands (below).
+    const std::optional<Eigen::Vector2d> fused_laser_W =
+        sources_ == CuiFusionSources::kLaserAndVision ? laser_W : std::nullopt;
+    FusionConfidence c = o.filter.Correct(fused_laser_W, vision_W, score);
+    if (fused_laser_W && vision_W && c.laser < config_.laser_conflict_confidence &&
         c.vision >= config_.match_min_score) {
       o.laser_id = 0;
       ++conflicts_;
@@ -186,6 +191,8 @@ void CuiFusionTracker::LinkLaserTrajectories(const CameraImage& image, const Las
     const LaserTrajectoryState& s = *free[i];
     if (linked[i]) continue;
     const Eigen::Vector2d p_W = position_at_t(s);
+    const std::optional<BodyEllipse> region = UsableBodyRegion(camera_, p_W, config_);
+    if (sources_ == CuiFusionSources::kVisionOnly && !region) continue;
     const Eigen::Vector2d v_per_step =
         step_period_s_ > 0 ? Eigen::Vector2d(s.v_W * step_period_s_) : Eigen::Vector2d(0.0, 0.0);
     Object o{.id = next_id_,
@@ -195,9 +202,7 @@ void CuiFusionTracker::LinkLaserTrajectories(const CameraImage& image, const Las
              .track = {.id = next_id_, .samples = {}}};
     ++next_id_;
     o.track.samples.push_back({.t_s = t_s, .p_W = p_W});
-    if (const auto region = UsableBodyRegion(camera_, p_W, config_)) {
-      o.model = ComputeColourHistogram(image, *region);
-    }
+    if (region) o.model = ComputeColourHistogram(image, *region);
     objects_.push_back(std::move(o));
   }
 }

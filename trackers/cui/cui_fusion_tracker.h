@@ -60,10 +60,25 @@ namespace footfall {
 ///
 /// Tracks: one per object, id = object id (1, 2, ... in order of birth), one
 /// sample per step in which it was active. Deterministic.
+///
+/// The vision-only variant (CuiFusionSources::kVisionOnly, tracker type
+/// `cui_vision`), for comparison as the issue asks beside the paper's laser-only
+/// baseline: the same objects, models and mean-shift, but the filter is
+/// corrected by the visual result alone. Laser trajectories only announce people:
+/// a new one starts an object when its body region is usable in the image (a
+/// vision tracker sees no one outside its view), or re-joins an object by
+/// appearance as above. So a person whom mean-shift loses (occlusion, a look-alike
+/// passing) is lost until the laser announces them again, as a new object.
+enum class CuiFusionSources {
+  kLaserAndVision,  ///< the paper's fusion (tracker type `cui_fusion`)
+  kVisionOnly,      ///< mean-shift corrects; the laser only detects (`cui_vision`)
+};
+
 class CuiFusionTracker {
  public:
   CuiFusionTracker(const CuiLaserConfig& laser, const CuiFusionConfig& fusion,
-                   const CameraCalibration& camera);
+                   const CameraCalibration& camera,
+                   CuiFusionSources sources = CuiFusionSources::kLaserAndVision);
   CuiFusionTracker(const CuiFusionTracker&) = delete;
   CuiFusionTracker& operator=(const CuiFusionTracker&) = delete;
 
@@ -99,6 +114,7 @@ class CuiFusionTracker {
 
   CuiFusionConfig config_;
   CameraCalibration camera_;
+  CuiFusionSources sources_;
   CuiLaserTracker laser_;
   std::deque<LaserFrame> laser_frames_;
   std::deque<CameraImage> images_;
