@@ -1,6 +1,7 @@
 #include "app/track_command_cui.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -18,6 +19,22 @@
 
 namespace footfall {
 namespace {
+
+// Wall seconds spent in the calls it times, summed: the tracker's share of a
+// loop that also decodes video.
+class TimeSpent {
+ public:
+  template <class F>
+  void Add(F&& f) {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  double s() const { return s_; }
+
+ private:
+  double s_{0.0};
+};
 
 std::vector<LaserScan> LoadScans(const TrackCuiOptions& o) {
   if (o.bag.empty() == o.scan_logs.empty()) {
@@ -73,7 +90,8 @@ struct TrackCuiConfig {
 // Laser scans and video frames to the fusion in time order, as they would
 // arrive live: a scan when it ends, a frame at its time.
 std::vector<Track> RunFusion(const TrackCuiOptions& o, const TrackCuiConfig& config,
-                             const std::vector<LaserScan>& scans, int* frames) {
+                             const std::vector<LaserScan>& scans, int* frames,
+                             TimeSpent* tracking) {
   const CameraCalibrationFile calibration = ReadCameraCalibration(o.camera_calibration);
   if (!calibration.has_pose) {
     throw InputError(o.camera_calibration +
@@ -89,14 +107,20 @@ std::vector<Track> RunFusion(const TrackCuiOptions& o, const TrackCuiConfig& con
       o.vision_only ? CuiFusionSources::kVisionOnly : CuiFusionSources::kLaserAndVision);
   std::size_t next_scan = 0;
   for (std::optional<CameraImage> image = video.Next(); image; image = video.Next()) {
-    while (next_scan < scans.size() && scans[next_scan].t_end_s <= image->t_s) {
-      tracker.AddScan(scans[next_scan++]);
-    }
-    tracker.AddImage(std::move(*image));
+    tracking->Add([&] {
+      while (next_scan < scans.size() && scans[next_scan].t_end_s <= image->t_s) {
+        tracker.AddScan(scans[next_scan++]);
+      }
+      tracker.AddImage(std::move(*image));
+    });
     ++*frames;
   }
-  for (; next_scan < scans.size(); ++next_scan) tracker.AddScan(scans[next_scan]);
-  return tracker.Finish();
+  std::vector<Track> tracks;
+  tracking->Add([&] {
+    for (; next_scan < scans.size(); ++next_scan) tracker.AddScan(scans[next_scan]);
+    tracks = tracker.Finish();
+  });
+  return tracks;
 }
 
 }  // namespace
@@ -110,7 +134,9 @@ int RunTrackCui(const TrackCuiOptions& o) {
   if (o.vision_only && o.video.empty()) {
     throw InputError("track cui: --vision-only needs --video and --camera-calibration");
   }
-  const std::vector<LaserScan> scans = LoadScans(o);
+  TimeSpent reading;
+  std::vector<LaserScan> scans;
+  reading.Add([&] { scans = LoadScans(o); });
   TrackCuiConfig config;
   config.with_video = !o.video.empty();
   config.laser.frame_rate_hz = ScanRateHz(scans);
@@ -123,13 +149,17 @@ int RunTrackCui(const TrackCuiOptions& o) {
 
   int frames = 0;
   std::vector<Track> tracks;
+  TimeSpent tracking;
   if (config.with_video) {
-    tracks = RunFusion(o, config, scans, &frames);
+    tracks = RunFusion(o, config, scans, &frames, &tracking);
   } else {
-    CuiLaserTracker tracker(config.laser);
-    for (const LaserScan& s : scans) tracker.AddScan(s);
-    tracks = tracker.Finish();
+    tracking.Add([&] {
+      CuiLaserTracker tracker(config.laser);
+      for (const LaserScan& s : scans) tracker.AddScan(s);
+      tracks = tracker.Finish();
+    });
   }
+  const double duration_s = scans.back().t_end_s - scans.front().t_start_s;
 
   OutputDir out(o.out);
   {
@@ -138,7 +168,16 @@ int RunTrackCui(const TrackCuiOptions& o) {
                    scans.back().t_end_s);
     std::ofstream yaml(out.staging() / "cui.yaml");
     yaml << WriteYaml(config);
-    if (!csv || !yaml) throw InputError(o.out + ": cannot write tracks.csv and cui.yaml");
+    // What the run took: reading the scans, and the tracker alone (video decoding
+    // not counted), against the recording's duration (docs/benchmarks.md).
+    std::ofstream run(out.staging() / "cui_run.yaml");
+    run << "duration_s: " << duration_s << "\nscans: " << scans.size()
+        << "\nvideo_frames: " << frames << "\ntracks: " << tracks.size()
+        << "\nread_scans_s: " << reading.s() << "\ntrack_s: " << tracking.s()
+        << "\nrealtime_factor: " << duration_s / tracking.s() << "\n";
+    if (!csv || !yaml || !run) {
+      throw InputError(o.out + ": cannot write tracks.csv, cui.yaml and cui_run.yaml");
+    }
   }
   out.Commit();
   std::cout << "track cui: " << scans.size() << " scans over " << scans.back().t_end_s
@@ -147,7 +186,8 @@ int RunTrackCui(const TrackCuiOptions& o) {
     std::cout << ", " << frames << " video frames ("
               << (o.vision_only ? "vision only" : "laser + vision fusion") << ")";
   }
-  std::cout << ": " << tracks.size() << " tracks -> "
+  std::cout << ": " << tracks.size() << " tracks in " << tracking.s() << " s ("
+            << duration_s / tracking.s() << "x real time) -> "
             << (std::filesystem::path(o.out) / "tracks.csv").string() << "\n";
   return static_cast<int>(tracks.size());
 }
@@ -158,7 +198,8 @@ void AddTrackCuiCommand(CLI::App& track) {
       "cui",
       "People tracking after Cui et al. 2005 (docs/cui.md) on recorded 2D scans: a ROS 1 bag\n"
       "of sensor_msgs/LaserScan or footfall LD-A scan logs; laser-only, or fused with a\n"
-      "calibrated camera's video (--video, --camera-calibration). Writes tracks.csv.");
+      "calibrated camera's video (--video, --camera-calibration). Writes tracks.csv, cui.yaml\n"
+      "and cui_run.yaml (time spent, real-time factor).");
   cmd->add_option("--bag", options->bag, "ROS 1 bag with sensor_msgs/LaserScan messages");
   cmd->add_option("--topic", options->topic, "LaserScan topic (default: the bag's only one)");
   cmd->add_option("--scan-log", options->scan_logs, "footfall LD-A scan log(s), one per scanner");

@@ -16,7 +16,9 @@ namespace footfall {
 /// video and its camera's calibration (pose included) the laser + vision fusion,
 /// or with --vision-only its vision-only variant (CuiFusionSources::kVisionOnly).
 /// Writes DIR/tracks.csv (docs/formats.md, sampled at --rate, by default the
-/// tracker's frame rate, over the recording) and DIR/cui.yaml (the resolved configuration). Unless
+/// tracker's frame rate, over the recording), DIR/cui.yaml (the resolved configuration) and
+/// DIR/cui_run.yaml (seconds spent reading the scans and in the tracker alone, and the
+/// tracker's real-time factor over the recording). Unless
 /// the configuration sets frame_rate_hz, it is the first scanner's scan rate.
 /// Registers `cui` under `footfall track` (app/track_command.cc).
 void AddTrackCuiCommand(CLI::App& track);

@@ -95,6 +95,13 @@ TEST(TrackCuiCommandTest, FusionOnARunsRecordedScansAndVideo) {
   EXPECT_NEAR(recorded.identity.idf1, live.identity.idf1, 0.05);
   EXPECT_EQ(recorded.clear.id_switches, live.clear.id_switches);
   EXPECT_THAT(Slurp(dir / "recorded" / "cui.yaml"), HasSubstr("match_min_score: 0.7\n"));
+  // The time spent, with the counts it is for: the camera's 15 Hz frames at k / 15 s
+  // for k = 0 .. 240 (16 s, both ends), 30 Hz scans of one scanner.
+  const std::string run_yaml = Slurp(dir / "recorded" / "cui_run.yaml");
+  EXPECT_THAT(run_yaml, HasSubstr("scans: 480\nvideo_frames: 241\n"));
+  for (const char* key : {"duration_s: ", "read_scans_s: ", "track_s: ", "realtime_factor: "}) {
+    EXPECT_THAT(run_yaml, HasSubstr(key));
+  }
 
   o.camera_calibration.clear();
   EXPECT_THAT([&] { RunTrackCui(o); },
