@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sensors/stream/laser_return.h"
+#include "tests/trackers/ray_cast_2d.h"
 
 namespace footfall::testing {
 
@@ -73,27 +74,9 @@ struct Scene {
   double noise_sigma_m{0.0};
 };
 
-inline std::optional<double> RayCircle(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
-                                       const Eigen::Vector2d& c, double r) {
-  const Eigen::Vector2d oc = o - c;
-  const double b = oc.dot(d), cc = oc.squaredNorm() - r * r;
-  const double disc = b * b - cc;
-  if (disc < 0) return std::nullopt;
-  const double t = -b - std::sqrt(disc);
-  if (t <= 0) return std::nullopt;
-  return t;
-}
-
 inline std::optional<double> RaySegment(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
                                         const Wall& w) {
-  const Eigen::Vector2d e = w.to_W - w.from_W;
-  const double den = d.x() * e.y() - d.y() * e.x();
-  if (std::abs(den) < 1e-12) return std::nullopt;
-  const Eigen::Vector2d f = w.from_W - o;
-  const double t = (f.x() * e.y() - f.y() * e.x()) / den;
-  const double s = (f.x() * d.y() - f.y() * d.x()) / den;
-  if (t <= 0 || s < 0 || s > 1) return std::nullopt;
-  return t;
+  return RaySegment(o, d, w.from_W, w.to_W);
 }
 
 /// Scan `index` of `scanner`, every beam cast at its own firing time.

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sdat_ray_cast_2d.h"
+#include "tests/trackers/ray_cast_2d.h"
 #include "trackers/sdat/sdat_tracker.h"
 
 namespace footfall {

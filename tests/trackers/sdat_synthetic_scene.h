@@ -9,8 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "sdat_ray_cast_2d.h"
 #include "sensors/stream/laser_return.h"
+#include "tests/trackers/ray_cast_2d.h"
 #include "trackers/sdat/labelled_sweep.h"
 
 namespace footfall::testing {

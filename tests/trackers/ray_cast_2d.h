@@ -1,8 +1,8 @@
 #pragma once
 
-// The 2D ray casting of the SDAT test scenes (sdat_synthetic_scene.h,
-// sdat_side_by_side_scene.h): distances along a ray o + s d (|d| = 1) in the
-// ground plane to what it meets first.
+// The 2D ray casting of the trackers' test scenes (cui_test_util.h,
+// sdat_synthetic_scene.h, sdat_side_by_side_test.cc): distances along a ray
+// o + s d (|d| = 1) in the ground plane to what it meets first, ahead of o.
 
 #include <cmath>
 #include <optional>
@@ -24,14 +24,17 @@ inline std::optional<double> RaySegment(const Eigen::Vector2d& o, const Eigen::V
   return s;
 }
 
-/// Distance along the ray to the circle of centre c and radius r, if it meets it.
+/// Distance along the ray to the circle of centre c and radius r, if it meets it
+/// ahead of o (a ray from inside the circle meets nothing).
 inline std::optional<double> RayCircle(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
                                        const Eigen::Vector2d& c, double r) {
   const Eigen::Vector2d w = c - o;
   const double along = w.dot(d);
   const double miss2 = w.squaredNorm() - along * along;
-  if (miss2 > r * r || along <= 0.0) return std::nullopt;
-  return along - std::sqrt(r * r - miss2);
+  if (miss2 > r * r) return std::nullopt;
+  const double s = along - std::sqrt(r * r - miss2);
+  if (s <= 0.0) return std::nullopt;
+  return s;
 }
 
 }  // namespace footfall::testing
