@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <string>
 
 #include "app/output_dir.h"
 #include "base/archive.h"
@@ -91,7 +92,7 @@ struct TrackCuiConfig {
 // arrive live: a scan when it ends, a frame at its time.
 std::vector<Track> RunFusion(const TrackCuiOptions& o, const TrackCuiConfig& config,
                              const std::vector<LaserScan>& scans, int* frames,
-                             TimeSpent* tracking) {
+                             TimeSpent* tracking, std::string* diagnostics) {
   const CameraCalibrationFile calibration = ReadCameraCalibration(o.camera_calibration);
   if (!calibration.has_pose) {
     throw InputError(o.camera_calibration +
@@ -120,6 +121,8 @@ std::vector<Track> RunFusion(const TrackCuiOptions& o, const TrackCuiConfig& con
     for (; next_scan < scans.size(); ++next_scan) tracker.AddScan(scans[next_scan]);
     tracks = tracker.Finish();
   });
+  *diagnostics = "relinks: " + std::to_string(tracker.relinks()) +
+                 "\nconflicts: " + std::to_string(tracker.conflicts()) + "\n";
   return tracks;
 }
 
@@ -150,8 +153,9 @@ int RunTrackCui(const TrackCuiOptions& o) {
   int frames = 0;
   std::vector<Track> tracks;
   TimeSpent tracking;
+  std::string diagnostics;
   if (config.with_video) {
-    tracks = RunFusion(o, config, scans, &frames, &tracking);
+    tracks = RunFusion(o, config, scans, &frames, &tracking, &diagnostics);
   } else {
     tracking.Add([&] {
       CuiLaserTracker tracker(config.laser);
@@ -174,7 +178,8 @@ int RunTrackCui(const TrackCuiOptions& o) {
     run << "duration_s: " << duration_s << "\nscans: " << scans.size()
         << "\nvideo_frames: " << frames << "\ntracks: " << tracks.size()
         << "\nread_scans_s: " << reading.s() << "\ntrack_s: " << tracking.s()
-        << "\nrealtime_factor: " << duration_s / tracking.s() << "\n";
+        << "\nrealtime_factor: " << duration_s / tracking.s() << "\n"
+        << diagnostics;
     if (!csv || !yaml || !run) {
       throw InputError(o.out + ": cannot write tracks.csv, cui.yaml and cui_run.yaml");
     }

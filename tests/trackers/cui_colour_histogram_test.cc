@@ -31,6 +31,21 @@ TEST(CuiColourHistogramTest, FourBitsPerChannelGive4096Bins) {
   EXPECT_EQ(ColourBin(255, 255, 255), 4095);
 }
 
+TEST(CuiColourHistogramTest, CoarserQuantizationUsesTheFirstBinsOnly) {
+  // 2 bits per channel: 4 levels, 64 bins; the low 6 bits are dropped.
+  EXPECT_EQ(ColourBin(255, 0, 0, 2), 3 * 16);
+  EXPECT_EQ(ColourBin(0, 16, 32, 2), 0);
+  EXPECT_EQ(ColourBin(0, 64, 128, 2), 1 * 4 + 2);
+  EXPECT_EQ(ColourBin(255, 255, 255, 2), 63);
+  const CameraImage image = TwoColourImage();
+  const auto all = ComputeColourHistogram(
+      image, {.x_px = 3.5, .y_px = 3.5, .w_px = 100, .h_px = 100}, /*bits=*/2);
+  ASSERT_TRUE(all.has_value());
+  EXPECT_FLOAT_EQ(all->bins[48], 0.5f);
+  EXPECT_FLOAT_EQ(all->bins[0], 0.5f);
+  EXPECT_NEAR(std::accumulate(all->bins.begin(), all->bins.begin() + 64, 0.0), 1.0, 1e-6);
+}
+
 TEST(CuiColourHistogramTest, CountsThePixelsInsideTheEllipseNormalised) {
   const CameraImage image = TwoColourImage();
   // An ellipse over the whole image: half the pixels in each colour's bin.

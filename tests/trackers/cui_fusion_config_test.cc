@@ -22,6 +22,7 @@ TEST(CuiFusionConfigTest, DefaultsAreThePapersAndTheirYamlReadsBack) {
   EXPECT_EQ(defaults.laser_confidence, 0.8);       // paper
   EXPECT_EQ(defaults.accept_confidence, 0.7);      // paper
   EXPECT_EQ(defaults.inactive_timeout_s, 1.5);     // paper
+  EXPECT_EQ(defaults.colour_bits, 4);              // paper: 4-bit quantization
 }
 
 TEST(CuiFusionConfigTest, RejectsBadValuesByName) {
@@ -33,6 +34,14 @@ TEST(CuiFusionConfigTest, RejectsBadValuesByName) {
               ThrowsMessage<InputError>(HasSubstr("matching_lambda")));
   EXPECT_THAT([] { ReadYamlText<CuiFusionConfig>("mean_shift_max_iterations: 0\n"); },
               ThrowsMessage<InputError>(HasSubstr("mean_shift_max_iterations")));
+  EXPECT_THAT([] { ReadYamlText<CuiFusionConfig>("colour_bits: 5\n"); },
+              ThrowsMessage<InputError>(HasSubstr("colour_bits")));
+  EXPECT_THAT([] { ReadYamlText<CuiFusionConfig>("colour_bits: 0\n"); },
+              ThrowsMessage<InputError>(HasSubstr("colour_bits")));
+  EXPECT_THAT([] { ReadYamlText<CuiFusionConfig>("vision_max_offset_m: 0\n"); },
+              ThrowsMessage<InputError>(HasSubstr("vision_max_offset_m")));
+  EXPECT_THAT([] { ReadYamlText<CuiFusionConfig>("laser_conflict_neighbour_m: -0.1\n"); },
+              ThrowsMessage<InputError>(HasSubstr("laser_conflict_neighbour_m")));
   EXPECT_THAT([] { ReadYamlText<CuiFusionConfig>("lambda: 10\n"); },
               ThrowsMessage<InputError>(HasSubstr("lambda")));
 }

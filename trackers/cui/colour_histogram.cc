@@ -4,19 +4,23 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "base/check.h"
 #include "trackers/cui/image_roi.h"
 
 namespace footfall {
 
 std::optional<ColourHistogram> ComputeColourHistogram(const CameraImage& image,
-                                                      const BodyEllipse& ellipse) {
+                                                      const BodyEllipse& ellipse,
+                                                      int bits) {
   const std::optional<EllipseRoi> roi = MakeEllipseRoi(image, ellipse);
-  return roi ? HistogramOfRoi(*roi) : std::nullopt;
+  return roi ? HistogramOfRoi(*roi, bits) : std::nullopt;
 }
 
-std::optional<ColourHistogram> HistogramOfRoi(const EllipseRoi& roi) {
+std::optional<ColourHistogram> HistogramOfRoi(const EllipseRoi& roi, int bits) {
+  FOOTFALL_CHECK(bits >= 1 && bits <= kColourBits);
   const int channels[] = {0, 1, 2};
-  const int sizes[] = {kColourLevels, kColourLevels, kColourLevels};
+  const int n = 1 << bits;
+  const int sizes[] = {n, n, n};
   const float range[] = {0, 256};
   const float* ranges[] = {range, range, range};
   cv::Mat hist;
@@ -25,7 +29,7 @@ std::optional<ColourHistogram> HistogramOfRoi(const EllipseRoi& roi) {
   if (total <= 0) return std::nullopt;
   ColourHistogram h;
   const float* data = hist.ptr<float>();
-  for (int i = 0; i < kColourBins; ++i) h.bins[i] = static_cast<float>(data[i] / total);
+  for (int i = 0; i < n * n * n; ++i) h.bins[i] = static_cast<float>(data[i] / total);
   return h;
 }
 

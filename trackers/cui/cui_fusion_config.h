@@ -30,6 +30,13 @@ struct CuiFusionConfig {
   double min_ellipse_height_px{40.0};
 
   // --- Appearance and matching (Sec. IV.B) -------------------------------------------
+  /// Bits per RGB channel of the colour histogram. Paper: "4-bit quantization
+  /// of the RGB values. This gives us N = 2^(4x3) = 4096 bins". Fewer bits
+  /// are footfall's option for small, compressed body regions (docs/cui.md,
+  /// exhibition_hall): a few hundred pixels spread over 4096 bins give a
+  /// sparse histogram whose Bhattacharyya distance to the same person a frame
+  /// later is large. @pre in [1, 4]
+  int colour_bits{4};
   /// Paper: P_M = exp(-lambda D^2) with D the Bhattacharyya distance, "we
   /// assign it with 10". @pre > 0
   double matching_lambda{10.0};
@@ -43,6 +50,15 @@ struct CuiFusionConfig {
   /// average). @pre >= 1
   int mean_shift_max_iterations{20};
   double mean_shift_epsilon_px{0.5};  ///< @pre > 0
+  /// A mean-shift tracking result is a visual observation only when it lies
+  /// within this distance (on the ground) of the object's predicted position;
+  /// farther, it is no observation this step. The paper: mean-shift "searches
+  /// the optimal solution in the local neighbourhood of the candidate
+  /// position"; the size of that neighbourhood is footfall's choice, measured on
+  /// exhibition_hall (docs/cui.md): mean-shift from the prediction otherwise
+  /// ends on a neighbour or the floor 1-2 m away (10% of the results) and pulls
+  /// the fused position off the person. @pre > 0
+  double vision_max_offset_m{0.5};
 
   // --- Fusion (Sec. V) ---------------------------------------------------------------
   /// Paper: the noise intensity of a source of confidence P is delta = -ln P
@@ -69,6 +85,14 @@ struct CuiFusionConfig {
   /// a new one. Chosen: 0.5, i.e. the laser result lies more than 1.18 sigma
   /// (35 cm) from the fused position. @pre in (0, 1)
   double laser_conflict_confidence{0.5};
+  /// ... and only when another live laser trajectory lies within this
+  /// distance of the object's (the paper's Situation II: the laser errs where
+  /// "two trajectories are too close", feet of two people that the laser
+  /// cannot tell apart). 0: no neighbour needed. Chosen: 0.5 m, a step
+  /// (max_step_m); measured on exhibition_hall, a confident mean-shift result
+  /// far from a lone laser trajectory is mostly mean-shift on someone else
+  /// (docs/cui.md). @pre >= 0
+  double laser_conflict_neighbour_m{0.5};
   /// A new (or unlinked) laser trajectory is matched only against objects
   /// without a laser trajectory whose current estimate lies within this
   /// distance of it (the paper matches by appearance alone; without a bound

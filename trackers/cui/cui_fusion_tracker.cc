@@ -99,8 +99,12 @@ void CuiFusionTracker::Step(const CameraImage& image, const LaserFrame& laser) {
         o.laser_id != 0 ? laser_at_t(*live.at(o.laser_id)) : std::nullopt;
     std::optional<MeanShiftResult> vision;
     if (o.model) vision = MeanShiftTrack(image, camera_, *o.model, o.filter.position_W(), config_);
-    // A zero score is no observation at all (an infinite noise intensity).
+    // A zero score is no observation at all (an infinite noise intensity); a
+    // result beyond the local neighbourhood of the prediction is not one either.
     if (vision && !(vision->score > 0)) vision.reset();
+    if (vision && (vision->ground_W - o.filter.position_W()).norm() > config_.vision_max_offset_m) {
+      vision.reset();
+    }
     const std::optional<Eigen::Vector2d> vision_W =
         vision ? std::optional(vision->ground_W) : std::nullopt;
     const double score = vision ? vision->score : 0.0;
@@ -109,15 +113,23 @@ void CuiFusionTracker::Step(const CameraImage& image, const LaserFrame& laser) {
     const std::optional<Eigen::Vector2d> fused_laser_W =
         sources_ == CuiFusionSources::kLaserAndVision ? laser_W : std::nullopt;
     FusionConfidence c = o.filter.Correct(fused_laser_W, vision_W, score);
+    // Situation II: the laser errs where another trajectory is close by.
+    const auto laser_confusable = [&] {
+      if (config_.laser_conflict_neighbour_m <= 0) return true;
+      const Eigen::Vector2d& p_W = live.at(o.laser_id)->p_W;
+      return std::any_of(laser.live.begin(), laser.live.end(), [&](const LaserTrajectoryState& s) {
+        return s.id != o.laser_id && (s.p_W - p_W).norm() <= config_.laser_conflict_neighbour_m;
+      });
+    };
     if (fused_laser_W && vision_W && c.laser < config_.laser_conflict_confidence &&
-        c.vision >= config_.match_min_score) {
+        c.vision >= config_.match_min_score && laser_confusable()) {
       o.laser_id = 0;
       ++conflicts_;
       c = o.filter.Correct(std::nullopt, vision_W, score);
     }
     if (!o.model && laser_W) {
       if (const auto region = UsableBodyRegion(camera_, *laser_W, config_)) {
-        o.model = ComputeColourHistogram(image, *region);
+        o.model = ComputeColourHistogram(image, *region, config_.colour_bits);
       }
     }
     if (c.overall > config_.accept_confidence) {
@@ -202,7 +214,7 @@ void CuiFusionTracker::LinkLaserTrajectories(const CameraImage& image, const Las
              .track = {.id = next_id_, .samples = {}}};
     ++next_id_;
     o.track.samples.push_back({.t_s = t_s, .p_W = p_W});
-    if (region) o.model = ComputeColourHistogram(image, *region);
+    if (region) o.model = ComputeColourHistogram(image, *region, config_.colour_bits);
     objects_.push_back(std::move(o));
   }
 }

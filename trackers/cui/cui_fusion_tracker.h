@@ -36,12 +36,14 @@ namespace footfall {
 ///   2. observations: the laser trajectory linked to the object, when it
 ///      associated a foot since the previous step; the mean-shift result
 ///      (MeanShiftTrack) from the predicted position with the object's
-///      appearance model, when its body region is usable in the image;
+///      appearance model, when its body region is usable in the image and the
+///      result lies within vision_max_offset_m of the prediction;
 ///   3. fuse, then evaluate P_L, P_V, P*; a laser result in conflict with a
 ///      confident vision result (P_L < laser_conflict_confidence, P_V >=
-///      match_min_score) is unlinked and the object fused again with vision
-///      alone (the paper's Situation II: "we will trust visual tracking result
-///      more");
+///      match_min_score), while another laser trajectory is within
+///      laser_conflict_neighbour_m of it, is unlinked and the object fused
+///      again with vision alone (the paper's Situation II: "two trajectories
+///      are too close", "we will trust visual tracking result more");
 ///   4. P* > accept_confidence: active, a sample of its track at the fused
 ///      position; else inactive ("still under tracking"); inactive longer
 ///      than inactive_timeout_s: dead.

@@ -27,6 +27,6 @@ std::optional<EllipseRoi> MakeEllipseRoi(const CameraImage& image, const BodyEll
 
 /// The colour histogram of the masked pixels (ComputeColourHistogram, for a
 /// region already cut out); nullopt when the mask is empty.
-std::optional<ColourHistogram> HistogramOfRoi(const EllipseRoi& roi);
+std::optional<ColourHistogram> HistogramOfRoi(const EllipseRoi& roi, int bits = kColourBits);
 
 }  // namespace footfall

@@ -25,7 +25,7 @@ std::optional<MeanShiftResult> MeanShiftTrack(const CameraImage& image,
     if (!e) break;
     const std::optional<EllipseRoi> roi = MakeEllipseRoi(image, *e);
     if (!roi) break;
-    const std::optional<ColourHistogram> p = HistogramOfRoi(*roi);
+    const std::optional<ColourHistogram> p = HistogramOfRoi(*roi, config.colour_bits);
     if (!p) break;
     const double score = MatchingScore(BhattacharyyaDistance(target, *p), config.matching_lambda);
     if (!best || score > best->score) best = MeanShiftResult{ground_W, score, it};
@@ -38,7 +38,7 @@ std::optional<MeanShiftResult> MeanShiftTrack(const CameraImage& image,
       float* w = weights.ptr<float>(v);
       for (int u = 0; u < roi->box.width; ++u) {
         if (!m[u]) continue;
-        const int bin = ColourBin(px[u][0], px[u][1], px[u][2]);
+        const int bin = ColourBin(px[u][0], px[u][1], px[u][2], config.colour_bits);
         // p_u > 0: this very pixel was counted in p under the same mask.
         w[u] = std::sqrt(target.bins[bin] / p->bins[bin]);
       }
