@@ -14,8 +14,10 @@
 #include "app/sweep_command.h"
 #include "app/track_command.h"
 #include "base/input_error.h"
+#include "base/malloc_tuning.h"
 
 int main(int argc, char** argv) {
+  footfall::KeepFreedMemory();
   CLI::App app{
       "footfall: a simulation-and-evaluation testbed for tracking people with laser scanners\n"
       "and cameras. SUMO crowds walk through a static scene; sensors observe them; trackers\n"

@@ -55,13 +55,22 @@ class FiringRng {
 
   /// Uniform in [0, 1), 53 bits.
   double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
-  /// Standard normal (Box-Muller; one of the pair is used so that the number of
-  /// draws per call is fixed).
-  double Normal() {
-    const double u1 = 1.0 - Uniform();  // in (0, 1]
-    const double u2 = Uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  /// The two uniforms of a standard normal (Box-Muller; one of the pair is used
+  /// so that the number of draws is fixed), drawn now; the normal itself is
+  /// computed only if asked for (a beam that returns nothing needs none).
+  struct NormalDraw {
+    double u1;  ///< In (0, 1].
+    double u2;
+    double Value() const {
+      return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    }
+  };
+  NormalDraw DrawNormal() {
+    const double u1 = 1.0 - Uniform();
+    return {u1, Uniform()};
   }
+  /// Standard normal.
+  double Normal() { return DrawNormal().Value(); }
 
  private:
   static std::uint64_t Mix(std::uint64_t z) {

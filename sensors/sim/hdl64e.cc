@@ -61,7 +61,9 @@ VelodyneCalibration LoadHdl64eCalibration(const Hdl64eConfig& config) {
 Hdl64eModel::Hdl64eModel(const Hdl64eConfig& config, VelodyneCalibration calibration)
     : config_(config),
       calibration_(std::move(calibration)),
-      exponent_(std::log(0.8 / 0.1) / std::log(config.range_at_80pct_m / config.range_at_10pct_m)) {
+      exponent_(std::log(0.8 / 0.1) / std::log(config.range_at_80pct_m / config.range_at_10pct_m)),
+      range_at_10pct_k_(std::pow(config.range_at_10pct_m, exponent_)),
+      reference_range_k_(std::pow(config.intensity_reference_range_m, exponent_)) {
   FOOTFALL_CHECK(calibration_.num_lasers() == 2 * kLasersPerBlock);
   origin0_S_.resize(calibration_.num_lasers());
   direction0_S_.resize(calibration_.num_lasers());
@@ -121,25 +123,29 @@ void Hdl64eModel::FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing
 LaserReturn Hdl64eModel::Measure(const Firing& firing, const TrueHit& hit, FiringRng rng) const {
   const Hdl64eConfig& c = config_;
   LaserReturn r = UnmeasuredReturn(firing, hit);
-  const double noise_m = c.range_noise_sigma_m * rng.Normal();
+  // Draw every number whether it is used or not, so a firing's stream does not
+  // depend on what it hit.
+  const FiringRng::NormalDraw noise = rng.DrawNormal();
   const bool dropped = rng.Uniform() < c.dropout_probability;
   if (!hit.hit || dropped) return r;
   const double d = hit.distance_m;
+  if (d < c.min_range_m || d > c.max_range_m) return r;
   const double rho = std::clamp(hit.reflectivity * hit.cos_incidence, 0.0, 1.0);
-  // Detection law rho / d^k >= 0.1 / R10^k, i.e. d <= R10 * (rho / 0.1)^(1/k).
-  const double reach_m = c.range_at_10pct_m * std::pow(rho / 0.1, 1.0 / exponent_);
-  if (d < c.min_range_m || d > std::min(reach_m, c.max_range_m)) return r;
+  // Detection law rho / d^k >= 0.1 / R10^k, with d^k computed once for the
+  // intensity's falloff too.
+  const double d_k = std::pow(d, exponent_);
+  if (rho * range_at_10pct_k_ < 0.1 * d_k) return r;
   // Quantised as the packet carries it: raw = (distance - dist_correction) / LSB.
   const VelodyneLaser& laser = calibration_.lasers[static_cast<std::size_t>(firing.beam)];
   const double lsb_m = calibration_.distance_resolution_m;
+  const double noise_m = c.range_noise_sigma_m * noise.Value();
   const double raw = std::round((d + noise_m - laser.dist_correction_m) / lsb_m);
   if (raw < 1.0 || raw > 65535.0) return r;  // 0 means "no return" in the packet
   r.has_return = true;
   r.range_m = raw * lsb_m + laser.dist_correction_m;
   r.p_S = firing.origin_S + r.range_m * firing.direction_S;
-  const double falloff = std::pow(c.intensity_reference_range_m /
-                                      std::max(d, c.intensity_reference_range_m),
-                                  exponent_);
+  // (reference / max(d, reference))^k
+  const double falloff = d > c.intensity_reference_range_m ? reference_range_k_ / d_k : 1.0;
   r.intensity = static_cast<std::uint8_t>(
       std::clamp(std::lround(255.0 * rho * falloff), 1L, 255L));
   return r;

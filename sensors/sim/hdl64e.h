@@ -112,6 +112,8 @@ class Hdl64eModel {
   Hdl64eConfig config_;
   VelodyneCalibration calibration_;
   double exponent_;  // k of the detection law
+  double range_at_10pct_k_;   // R10^k
+  double reference_range_k_;  // intensity_reference_range^k
   // Each laser's beam at encoder rotation 0: the head turns it rigidly about z
   // (VelodyneCalibration::BeamAt), so a column needs one sine and cosine.
   std::vector<Eigen::Vector3d> origin0_S_;

@@ -49,6 +49,10 @@ struct Visit {
   AgentClass cls{AgentClass::kPerson};
   HitLabel label;
   double reflectivity{0.0};
+  // Where rays may meet it (RayCoverage::Heights): chunks wholly above or
+  // below are left out of the scene.
+  float z_low_m{0.0f};
+  float z_high_m{0.0f};
   MovingMesh mesh;
 };
 
@@ -63,6 +67,20 @@ constexpr double kVehicleReflectivity = 0.6;
 constexpr double kVisitMarginS = 1e-6;
 // Spacing of the states that bound where each object is during a window.
 constexpr double kExtentSampleS = 0.025;
+// Widening of the heights rays may meet an object at, for the rounding of
+// rays and meshes to float.
+constexpr double kHeightMarginM = 1e-3;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Rounded outwards to float (infinities stay).
+float NextDown(double x) {
+  const auto f = static_cast<float>(x);
+  return f <= x ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+float NextUp(double x) {
+  const auto f = static_cast<float>(x);
+  return f >= x ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
 
 void VehicleBox(const AgentState& s, std::span<Eigen::Vector3f> out) {
   const Eigen::Vector2d u(std::cos(s.heading_rad), std::sin(s.heading_rad));
@@ -71,11 +89,12 @@ void VehicleBox(const AgentState& s, std::span<Eigen::Vector3f> out) {
   std::copy(box.vertices.begin(), box.vertices.end(), out.begin());
 }
 
-// Embree's intersect context with the ray's exact time, for the visits (the
-// context may be extended so, Embree's rtcInitIntersectContext documentation).
+// Embree's intersect context with the ray as the visits need it, its exact
+// time among it (the context may be extended so, Embree's
+// rtcInitIntersectContext documentation).
 struct CastContext {
   RTCIntersectContext embree;
-  double t_s;
+  MovingMesh::Ray ray;
 };
 
 const MovingMesh::Topology& BoxTopology() {
@@ -93,8 +112,6 @@ struct LaserScene::Impl {
   RTCDevice device{nullptr};
   RTCScene static_scene{nullptr};
   RTCScene dynamic_scene{nullptr};
-  RTCScene top{nullptr};
-  RTCGeometry dynamic_instance{nullptr};
   std::vector<StaticInfo> static_info;  // by static geometry id
   int static_triangles{0};
   RTCGeometry visit_geometry{nullptr};  // one user primitive per chunk of a visit
@@ -110,13 +127,9 @@ struct LaserScene::Impl {
   int num_poses{0};           // poses of the window, all visits
   double t_begin_s{0.0};
   double t_end_s{0.0};
-  static constexpr unsigned kStaticInstance = 0;
-  static constexpr unsigned kDynamicInstance = 1;
 
   ~Impl() {
     if (visit_geometry) rtcReleaseGeometry(visit_geometry);
-    if (dynamic_instance) rtcReleaseGeometry(dynamic_instance);
-    if (top) rtcReleaseScene(top);
     if (dynamic_scene) rtcReleaseScene(dynamic_scene);
     if (static_scene) rtcReleaseScene(static_scene);
     if (device) rtcReleaseDevice(device);
@@ -144,15 +157,6 @@ struct LaserScene::Impl {
     static_triangles += static_cast<int>(soup.triangles.size());
   }
 
-  RTCGeometry NewInstance(RTCScene child) {
-    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
-    rtcSetGeometryInstancedScene(g, child);
-    const float identity[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
-    rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity);
-    rtcCommitGeometry(g);
-    return g;
-  }
-
   // Poses visit `v` at each of its steps (called concurrently for different
   // visits).
   static void Pose(const World& world, Visit& v) {
@@ -167,7 +171,7 @@ struct LaserScene::Impl {
         world.mesh(v.id).Pose(world.PersonPoseAt(v.id, t_s), out);
       }
     }
-    if (v.mesh.AnyPresent()) v.mesh.Finish();
+    if (v.mesh.AnyPresent()) v.mesh.Finish(v.z_low_m, v.z_high_m);
   }
 
   // Embree's side of the visits: a user geometry whose primitive i is visit i.
@@ -183,13 +187,11 @@ struct LaserScene::Impl {
     if (!args->valid[0]) return;
     const Impl& s = *static_cast<const Impl*>(args->geometryUserPtr);
     auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
-    const Eigen::Vector3f origin(rh->ray.org_x, rh->ray.org_y, rh->ray.org_z);
-    const Eigen::Vector3f direction(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z);
-    const double t_s = reinterpret_cast<const CastContext*>(args->context)->t_s;
+    const MovingMesh::Ray& ray = reinterpret_cast<const CastContext*>(args->context)->ray;
     const Chunk& c = s.chunks[args->primID];
     MovingMesh::Hit hit;
-    if (!s.visits[c.visit].mesh.IntersectChunk(c.chunk, origin, direction, t_s, rh->ray.tnear,
-                                                rh->ray.tfar, &hit)) {
+    if (!s.visits[c.visit].mesh.IntersectChunk(c.chunk, ray, rh->ray.tnear, rh->ray.tfar,
+                                                &hit)) {
       return;
     }
     rh->ray.tfar = hit.distance_m;
@@ -200,7 +202,6 @@ struct LaserScene::Impl {
     rh->hit.v = 0.0f;
     rh->hit.primID = args->primID;
     rh->hit.geomID = args->geomID;
-    rh->hit.instID[0] = args->context->instID[0];
   }
 };
 
@@ -237,7 +238,11 @@ LaserScene::LaserScene(const SceneConfig& scene) : impl_(std::make_unique<Impl>(
   rtcCommitScene(s.static_scene);
 
   s.dynamic_scene = rtcNewScene(s.device);
-  // Rebuilt every window over a few hundred boxes: the fast builder is enough.
+  // Rebuilt every window over thousands of chunk boxes, with the fast (Morton)
+  // builder. The SAH builder (medium) makes a tighter tree, 2.6 chunk tests per
+  // ray instead of 7.4 with 200 persons around an HDL-64E, but its build costs
+  // what that saves there and makes an LD-A's windows a quarter slower
+  // (lasers_bench, measured).
   rtcSetSceneFlags(s.dynamic_scene, RTC_SCENE_FLAG_DYNAMIC);
   rtcSetSceneBuildQuality(s.dynamic_scene, RTC_BUILD_QUALITY_LOW);
   s.visit_geometry = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_USER);
@@ -248,13 +253,6 @@ LaserScene::LaserScene(const SceneConfig& scene) : impl_(std::make_unique<Impl>(
   rtcCommitGeometry(s.visit_geometry);
   rtcAttachGeometry(s.dynamic_scene, s.visit_geometry);
   rtcCommitScene(s.dynamic_scene);
-  s.top = rtcNewScene(s.device);
-  RTCGeometry static_instance = s.NewInstance(s.static_scene);
-  FOOTFALL_CHECK(rtcAttachGeometry(s.top, static_instance) == Impl::kStaticInstance);
-  rtcReleaseGeometry(static_instance);
-  s.dynamic_instance = s.NewInstance(s.dynamic_scene);
-  FOOTFALL_CHECK(rtcAttachGeometry(s.top, s.dynamic_instance) == Impl::kDynamicInstance);
-  rtcCommitScene(s.top);
 }
 
 LaserScene::~LaserScene() = default;
@@ -301,7 +299,13 @@ void LaserScene::Update(const World& world, double t_begin_s, double t_end_s,
     const double radius_m =
         e.reach_m + 0.5 * e.centres.diagonal().norm() + e.speed_mps * sample_s;
     intervals.clear();
-    for (const RayCoverage& c : coverage) c.Intervals(e.centres.center(), radius_m, &intervals);
+    double z_low_m = kInfinity, z_high_m = -kInfinity;
+    for (const RayCoverage& c : coverage) {
+      c.Intervals(e.centres.center(), radius_m, &intervals);
+      const auto [low_m, high_m] = c.Heights(e.centres.center(), radius_m);
+      z_low_m = std::min(z_low_m, low_m);
+      z_high_m = std::max(z_high_m, high_m);
+    }
     // Visits closer than one step apart cost less as one.
     MergeIntervals(&intervals, max_step_s);
     const bool person = e.cls == AgentClass::kPerson;
@@ -321,6 +325,8 @@ void LaserScene::Update(const World& world, double t_begin_s, double t_end_s,
                         .cls = e.cls,
                         .label = {person ? HitKind::kPerson : HitKind::kVehicle, id},
                         .reflectivity = person ? kPersonReflectivity : kVehicleReflectivity,
+                        .z_low_m = NextDown(z_low_m - kHeightMarginM),
+                        .z_high_m = NextUp(z_high_m + kHeightMarginM),
                         .mesh = MovingMesh(topology, steps, t0_s, t1_s)});
     }
   }
@@ -334,7 +340,10 @@ void LaserScene::Update(const World& world, double t_begin_s, double t_end_s,
     if (!v.mesh.AnyPresent()) continue;
     s.num_poses += v.mesh.num_steps();
     const auto visit = static_cast<std::uint32_t>(s.visits.size());
-    for (int c = 0; c < v.mesh.num_chunks(); ++c) s.chunks.push_back({visit, static_cast<std::uint32_t>(c)});
+    for (int c = 0; c < v.mesh.num_chunks(); ++c) {
+      if (v.mesh.ChunkBounds(c).isEmpty()) continue;  // out of the rays' heights
+      s.chunks.push_back({visit, static_cast<std::uint32_t>(c)});
+    }
     s.visits.push_back(std::move(v));
   }
   s.num_objects = static_cast<int>(extents.size());
@@ -342,15 +351,11 @@ void LaserScene::Update(const World& world, double t_begin_s, double t_end_s,
   rtcSetGeometryUserPrimitiveCount(s.visit_geometry, static_cast<unsigned>(s.chunks.size()));
   rtcCommitGeometry(s.visit_geometry);
   rtcCommitScene(s.dynamic_scene);
-  rtcCommitGeometry(s.dynamic_instance);
-  rtcCommitScene(s.top);
 }
 
-TrueHit LaserScene::Cast(const SceneRay& ray) const {
-  const Impl& s = *impl_;
-  CastContext context;
-  rtcInitIntersectContext(&context.embree);
-  context.t_s = ray.t_s;
+namespace {
+
+RTCRayHit NewRayHit(const SceneRay& ray, float time) {
   RTCRayHit rh;
   rh.ray.org_x = static_cast<float>(ray.origin_W.x());
   rh.ray.org_y = static_cast<float>(ray.origin_W.y());
@@ -358,67 +363,7 @@ TrueHit LaserScene::Cast(const SceneRay& ray) const {
   rh.ray.dir_x = static_cast<float>(ray.direction_W.x());
   rh.ray.dir_y = static_cast<float>(ray.direction_W.y());
   rh.ray.dir_z = static_cast<float>(ray.direction_W.z());
-  // Embree's time is a fraction of the window (STYLE.md, 4: convert at the
-  // boundary); the visits read the exact time from the context.
-  const double window_s = s.t_end_s - s.t_begin_s;
-  const double time = std::clamp((ray.t_s - s.t_begin_s) / window_s, 0.0, 1.0);
-  rh.ray.time = static_cast<float>(time);
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.ray.tnear = 0.0f;
-  const float tfar = static_cast<float>(ray.max_distance_m);
-  FiringRng foliage_rng(ray.foliage_key, ray.index);
-  // A ray passes foliage by starting again just behind where it entered; each
-  // pass moves at least 0.1 mm, so a bounded number of passes suffices.
-  for (int pass = 0; pass < 64; ++pass) {
-    rh.ray.tfar = tfar;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(s.top, &context.embree, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
-    const double distance_m = rh.ray.tfar;
-    TrueHit hit;
-    hit.hit = true;
-    hit.distance_m = distance_m;
-    const Eigen::Vector3d normal =
-        Eigen::Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
-    hit.cos_incidence = std::abs(normal.dot(ray.direction_W));
-    bool stop = true;
-    if (rh.hit.instID[0] == Impl::kStaticInstance) {
-      const StaticInfo& info = s.static_info[rh.hit.geomID];
-      hit.label = info.label;
-      hit.reflectivity = info.reflectivity;
-      if (info.foliage) {
-        // Entering when the ray runs against the ellipsoid's outward gradient.
-        const Eigen::Vector3d p = ray.origin_W + distance_m * ray.direction_W;
-        const Eigen::Vector3d gradient = (p - info.crown_centre).cwiseProduct(info.crown_inv_axes2);
-        const bool entering = gradient.dot(ray.direction_W) < 0.0;
-        stop = entering && foliage_rng.Uniform() >= info.transmittance;
-      }
-    } else {
-      // Absent objects were passed by inside VisitIntersect.
-      const Visit& v = s.visits[s.chunks[rh.hit.primID].visit];
-      hit.label = v.label;
-      hit.reflectivity = v.reflectivity;
-    }
-    if (stop) return hit;
-    rh.ray.tnear = static_cast<float>(distance_m + 1e-4);
-  }
-  return {};
-}
-
-double LaserScene::CastStatic(const SceneRay& ray) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit rh;
-  rh.ray.org_x = static_cast<float>(ray.origin_W.x());
-  rh.ray.org_y = static_cast<float>(ray.origin_W.y());
-  rh.ray.org_z = static_cast<float>(ray.origin_W.z());
-  rh.ray.dir_x = static_cast<float>(ray.direction_W.x());
-  rh.ray.dir_y = static_cast<float>(ray.direction_W.y());
-  rh.ray.dir_z = static_cast<float>(ray.direction_W.z());
-  rh.ray.time = 0.0f;
+  rh.ray.time = time;
   rh.ray.mask = 0xFFFFFFFFu;
   rh.ray.id = 0;
   rh.ray.flags = 0;
@@ -426,6 +371,86 @@ double LaserScene::CastStatic(const SceneRay& ray) const {
   rh.ray.tfar = static_cast<float>(ray.max_distance_m);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+double CosIncidence(const RTCRayHit& rh, const Eigen::Vector3d& direction) {
+  const Eigen::Vector3d normal(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+  return std::abs(normal.normalized().dot(direction));
+}
+
+}  // namespace
+
+// The static scene first, foliage passes and all, then the visits up to where
+// the ray stopped: the two are separate Embree scenes, since most rays meet no
+// person and a ray that does needs the static answer only as its reach. The
+// result is the one a single scene would give: a body in front of a crown wins
+// whatever the foliage draw there, and each crown the ray reaches takes one
+// draw from the ray's stream in order either way.
+TrueHit LaserScene::Cast(const SceneRay& ray) const {
+  const Impl& s = *impl_;
+  TrueHit hit;
+  RTCIntersectContext static_context;
+  rtcInitIntersectContext(&static_context);
+  RTCRayHit rh = NewRayHit(ray, 0.0f);
+  const float tfar = rh.ray.tfar;
+  FiringRng foliage_rng(ray.foliage_key, ray.index);
+  // A ray passes foliage by starting again just behind where it entered; each
+  // pass moves at least 0.1 mm, so a bounded number of passes suffices.
+  for (int pass = 0; pass < 64; ++pass) {
+    rh.ray.tfar = tfar;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(s.static_scene, &static_context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
+    const double distance_m = rh.ray.tfar;
+    const StaticInfo& info = s.static_info[rh.hit.geomID];
+    bool stop = true;
+    if (info.foliage) {
+      // Entering when the ray runs against the ellipsoid's outward gradient.
+      const Eigen::Vector3d p = ray.origin_W + distance_m * ray.direction_W;
+      const Eigen::Vector3d gradient = (p - info.crown_centre).cwiseProduct(info.crown_inv_axes2);
+      const bool entering = gradient.dot(ray.direction_W) < 0.0;
+      stop = entering && foliage_rng.Uniform() >= info.transmittance;
+    }
+    if (stop) {
+      hit.hit = true;
+      hit.distance_m = distance_m;
+      hit.cos_incidence = CosIncidence(rh, ray.direction_W);
+      hit.label = info.label;
+      hit.reflectivity = info.reflectivity;
+      break;
+    }
+    rh.ray.tnear = static_cast<float>(distance_m + 1e-4);
+  }
+  if (s.visits.empty()) return hit;
+
+  // Embree's time is a fraction of the window (STYLE.md, 4: convert at the
+  // boundary); the visits read the exact time from the context.
+  const double window_s = s.t_end_s - s.t_begin_s;
+  RTCRayHit dynamic =
+      NewRayHit(ray, static_cast<float>(std::clamp((ray.t_s - s.t_begin_s) / window_s, 0.0, 1.0)));
+  CastContext context{
+      .embree = {},
+      .ray = MovingMesh::Ray({dynamic.ray.org_x, dynamic.ray.org_y, dynamic.ray.org_z},
+                             {dynamic.ray.dir_x, dynamic.ray.dir_y, dynamic.ray.dir_z}, ray.t_s)};
+  rtcInitIntersectContext(&context.embree);
+  if (hit.hit) dynamic.ray.tfar = rh.ray.tfar;
+  rtcIntersect1(s.dynamic_scene, &context.embree, &dynamic);
+  // Absent objects were passed by inside VisitIntersect.
+  if (dynamic.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  const Visit& v = s.visits[s.chunks[dynamic.hit.primID].visit];
+  hit.hit = true;
+  hit.distance_m = dynamic.ray.tfar;
+  hit.cos_incidence = CosIncidence(dynamic, ray.direction_W);
+  hit.label = v.label;
+  hit.reflectivity = v.reflectivity;
+  return hit;
+}
+
+double LaserScene::CastStatic(const SceneRay& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh = NewRayHit(ray, 0.0f);
   rtcIntersect1(impl_->static_scene, &context, &rh);
   return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? std::numeric_limits<double>::infinity()
                                                   : rh.ray.tfar;

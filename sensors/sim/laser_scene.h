@@ -51,7 +51,11 @@ struct SceneRay {
 /// spaced times t_k from its first to its last time, K - 1 = ceil(duration /
 /// max_step_s), and a ray meets the mesh interpolated linearly between the two
 /// poses around its own time. Embree sees the visits as user primitives, one
-/// per chunk of triangles (MovingMesh explains why).
+/// per chunk of triangles (MovingMesh explains why), in a scene of their own:
+/// a ray is cast against the static scene first, then against the visits up to
+/// where it stopped. A chunk that lies wholly above or below every height the
+/// rays of its visit can pass at (RayCoverage::Heights: for a horizontal LD-A,
+/// all but the feet and ankles) is left out.
 /// Where the motion is smooth the error against the exact pose at t
 /// is at most a * step^2 / 8 for a surface accelerating at a (a swinging foot,
 /// about 50 m/s^2: 0.04 mm at a 2.5 ms step); at the kinks of the body model (a

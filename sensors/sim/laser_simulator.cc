@@ -1,5 +1,6 @@
 #include "sensors/sim/laser_simulator.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -30,6 +31,25 @@ struct LaserSimulator::Unit {
   int column_count{0};
 };
 
+// A task arena lives as long as the simulator: made afresh for every window, it
+// would start and stop its threads each time.
+struct LaserSimulator::Workers {
+  explicit Workers(int threads) : arena(threads) {}
+  tbb::task_arena arena;
+};
+
+// Each sensor's window is cut into this many blocks per thread, generated and
+// binned in parallel.
+constexpr int kBlocksPerThread = 4;
+
+struct LaserSimulator::Block {
+  Block(int unit_in, const RayCoverage& empty) : unit(unit_in), coverage(empty) {}
+  int unit;
+  std::vector<Firing> firings;
+  RayCoverage coverage;
+  std::size_t offset{0};  // of its firings in the window's
+};
+
 LaserSimulator::LaserSimulator(const SceneConfig& scene, std::vector<LaserSensor> sensors,
                                std::uint64_t master_seed, const LaserSimulatorOptions& options)
     : scene_(scene), sensors_(std::move(sensors)), options_(options) {
@@ -49,6 +69,16 @@ LaserSimulator::LaserSimulator(const SceneConfig& scene, std::vector<LaserSensor
       unit->max_distance_m = hdl.max_range_m;
     }
     units_.push_back(std::move(unit));
+    scratch_coverage_.emplace_back(sensors_[i].X_WS.translation().head<2>(),
+                                   options_.motion_step_s);
+  }
+  const int threads =
+      options.num_threads > 0 ? options.num_threads : tbb::this_task_arena::max_concurrency();
+  workers_ = std::make_unique<Workers>(threads);
+  for (std::size_t i = 0; i < sensors_.size(); ++i) {
+    for (int b = 0; b < kBlocksPerThread * threads; ++b) {
+      blocks_.push_back(std::make_unique<Block>(static_cast<int>(i), scratch_coverage_[i]));
+    }
   }
 }
 
@@ -92,42 +122,63 @@ void LaserSimulator::AppendColumn(Unit& u, const LaserSensor& sensor, LaserOutpu
   }
 }
 
+// Fills scratch_firings_ and scratch_unit_of_ with every firing of the window,
+// by sensor and then in firing order, and scratch_coverage_ with where and when
+// each sensor's rays look (so that the scene poses only what they can meet).
+// The blocks cut each sensor's window at times, so that together they hold
+// its firings in order, and their coverages merge into the sensor's.
+void LaserSimulator::GatherFirings(double t_begin_s, double t_end_s) {
+  const auto per_unit = blocks_.size() / units_.size();
+  tbb::parallel_for(std::size_t{0}, blocks_.size(), [&](std::size_t b) {
+    Block& block = *blocks_[b];
+    const Unit& u = *units_[static_cast<std::size_t>(block.unit)];
+    const std::size_t k = b % per_unit;
+    const double window_s = t_end_s - t_begin_s;
+    const double t0_s = t_begin_s + window_s * static_cast<double>(k) / per_unit;
+    const double t1_s =
+        k + 1 == per_unit ? t_end_s : t_begin_s + window_s * static_cast<double>(k + 1) / per_unit;
+    block.firings.clear();
+    if (u.lda) {
+      u.lda->FiringsIn(t0_s, t1_s, &block.firings);
+    } else {
+      u.hdl->FiringsIn(t0_s, t1_s, &block.firings);
+    }
+    block.coverage.Clear();
+    const Eigen::Isometry3d& X_WS = sensors_[u.id].X_WS;
+    for (const Firing& f : block.firings) {
+      block.coverage.Add(X_WS * f.origin_S, X_WS.linear() * f.direction_S, f.t_s);
+    }
+  });
+  std::size_t total = 0;
+  for (const auto& block : blocks_) {
+    block->offset = total;
+    total += block->firings.size();
+  }
+  scratch_firings_.resize(total);
+  scratch_unit_of_.resize(total);
+  tbb::parallel_for(std::size_t{0}, blocks_.size(), [&](std::size_t b) {
+    const Block& block = *blocks_[b];
+    std::copy(block.firings.begin(), block.firings.end(), scratch_firings_.begin() + block.offset);
+    std::fill_n(scratch_unit_of_.begin() + block.offset, block.firings.size(), block.unit);
+  });
+  for (RayCoverage& c : scratch_coverage_) c.Clear();
+  for (const auto& block : blocks_) scratch_coverage_[block->unit].Merge(block->coverage);
+}
+
 LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, double t_end_s) {
   FOOTFALL_CHECK(t_begin_s < t_end_s && (!started_ || t_begin_s == next_begin_s_));
   started_ = true;
   next_begin_s_ = t_end_s;
-  const int threads =
-      options_.num_threads > 0 ? options_.num_threads : tbb::this_task_arena::max_concurrency();
-  tbb::task_arena arena(threads);
 
   // Every firing of every sensor in the interval, then one parallel cast.
   // Scratch kept across calls: fresh buffers of this size cost page faults.
-  std::vector<Firing>& firings = scratch_firings_;
-  std::vector<int>& unit_of = scratch_unit_of_;
+  const std::vector<Firing>& firings = scratch_firings_;
+  const std::vector<int>& unit_of = scratch_unit_of_;
   std::vector<LaserReturn>& returns = scratch_returns_;
-  firings.clear();
-  unit_of.clear();
-  for (const auto& unit : units_) {
-    if (unit->lda) {
-      unit->lda->FiringsIn(t_begin_s, t_end_s, &firings);
-    } else {
-      unit->hdl->FiringsIn(t_begin_s, t_end_s, &firings);
-    }
-    unit_of.resize(firings.size(), unit->id);
-  }
-  // Where and when each sensor's rays look, so the scene poses only what they can meet.
-  std::vector<RayCoverage> coverage;
-  for (const LaserSensor& sensor : sensors_) {
-    coverage.emplace_back(sensor.X_WS.translation().head<2>(), options_.motion_step_s);
-  }
-  for (std::size_t i = 0; i < firings.size(); ++i) {
-    const Eigen::Isometry3d& X_WS = sensors_[unit_of[i]].X_WS;
-    coverage[unit_of[i]].Add(X_WS * firings[i].origin_S, X_WS.linear() * firings[i].direction_S,
-                             firings[i].t_s);
-  }
-  returns.resize(firings.size());
-  arena.execute([&] {
-    scene_.Update(world, t_begin_s, t_end_s, options_.motion_step_s, coverage);
+  workers_->arena.execute([&] {
+    GatherFirings(t_begin_s, t_end_s);
+    returns.resize(firings.size());
+    scene_.Update(world, t_begin_s, t_end_s, options_.motion_step_s, scratch_coverage_);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, firings.size(), 256),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                         for (std::size_t i = range.begin(); i != range.end(); ++i) {

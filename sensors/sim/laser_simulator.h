@@ -92,7 +92,10 @@ class LaserSimulator {
   const LaserScene& scene() const { return scene_; }
 
  private:
-  struct Unit;  // one sensor's model and unfinished frame
+  struct Unit;     // one sensor's model and unfinished frame
+  struct Workers;  // the threads, kept from call to call
+  struct Block;    // the firings of one sensor in part of a window
+  void GatherFirings(double t_begin_s, double t_end_s);
   void AppendColumn(Unit& unit, const LaserSensor& sensor, LaserOutput* out);
   LaserScene scene_;
   std::vector<LaserSensor> sensors_;
@@ -104,6 +107,9 @@ class LaserSimulator {
   std::vector<Firing> scratch_firings_;
   std::vector<int> scratch_unit_of_;
   std::vector<LaserReturn> scratch_returns_;
+  std::vector<RayCoverage> scratch_coverage_;  // by sensor
+  std::vector<std::unique_ptr<Block>> blocks_;  // by sensor, then time
+  std::unique_ptr<Workers> workers_;
 };
 
 }  // namespace footfall

@@ -19,7 +19,13 @@ void LdaConfig::Serialize(Archive& a) {
   a.Require(phase_s < 1.0 / rate_hz, "phase_s must be below one scan period, 1 / rate_hz");
 }
 
-LdaModel::LdaModel(const LdaConfig& config) : config_(config) {}
+LdaModel::LdaModel(const LdaConfig& config) : config_(config) {
+  for (int j = 0; j < config.num_beams; ++j) {
+    const double a =
+        (config.angle_min_deg() + j * config.angle_increment_deg()) * std::numbers::pi / 180.0;
+    direction_S_.emplace_back(std::cos(a), std::sin(a), 0.0);
+  }
+}
 
 void LdaModel::FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing>* out) const {
   const LdaConfig& c = config_;
@@ -40,8 +46,7 @@ void LdaModel::FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing>* 
       f.t_s = t_s;
       f.beam = j;
       f.azimuth_deg = c.angle_min_deg() + j * c.angle_increment_deg();
-      const double a = f.azimuth_deg * std::numbers::pi / 180.0;
-      f.direction_S = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+      f.direction_S = direction_S_[static_cast<std::size_t>(j)];
       out->push_back(f);
     }
   }
@@ -52,13 +57,13 @@ LaserReturn LdaModel::Measure(const Firing& firing, const TrueHit& hit, FiringRn
   LaserReturn r = UnmeasuredReturn(firing, hit);
   // Draw every number whether it is used or not, so a firing's stream does not
   // depend on what it hit.
-  const double noise_m = c.range_noise_sigma_m * rng.Normal();
+  const FiringRng::NormalDraw noise = rng.DrawNormal();
   const bool dropped = rng.Uniform() < c.dropout_probability;
   if (!hit.hit || dropped || hit.distance_m < c.min_range_m || hit.distance_m > c.max_range_m) {
     return r;
   }
   r.has_return = true;
-  r.range_m = std::max(0.0, hit.distance_m + noise_m);
+  r.range_m = std::max(0.0, hit.distance_m + c.range_noise_sigma_m * noise.Value());
   r.p_S = firing.origin_S + r.range_m * firing.direction_S;
   r.intensity = static_cast<std::uint8_t>(
       std::clamp(std::lround(255.0 * hit.reflectivity * hit.cos_incidence), 0L, 255L));

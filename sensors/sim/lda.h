@@ -71,6 +71,9 @@ class LdaModel {
 
  private:
   LdaConfig config_;
+  // Each beam's direction in the sensor frame: the mirror's angles repeat
+  // every scan.
+  std::vector<Eigen::Vector3d> direction_S_;
 };
 
 }  // namespace footfall

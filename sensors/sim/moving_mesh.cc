@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "base/check.h"
 
@@ -26,14 +27,16 @@ bool RayMeetsBox(const Eigen::Vector3f& origin, const Eigen::Vector3f& inv_direc
 }
 
 // Moeller and Trumbore (1997), "Fast, minimum storage ray-triangle
-// intersection": the distance along the ray, or a negative value for none.
+// intersection", culling back faces: the distance along the ray to the
+// counter-clockwise triangle abc facing it, or a negative value for none.
 float RayTriangle(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
                   const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
                   Eigen::Vector3f* normal) {
   const Eigen::Vector3f e1 = b - a, e2 = c - a;
   const Eigen::Vector3f p = direction.cross(e2);
+  // det = -direction . (e1 x e2): positive when the ray runs against the normal.
   const float det = e1.dot(p);
-  if (std::abs(det) < 1e-12f) return -1.0f;
+  if (det < 1e-12f) return -1.0f;
   const float inv = 1.0f / det;
   const Eigen::Vector3f s = origin - a;
   const float u = s.dot(p) * inv;
@@ -79,6 +82,7 @@ MovingMesh::MovingMesh(const Topology& topology, int num_steps, double t0_s, dou
       num_steps_(num_steps),
       t0_s_(t0_s),
       t1_s_(t1_s),
+      steps_per_s_((num_steps - 1) / (t1_s - t0_s)),
       vertices_(static_cast<std::size_t>(num_steps) * num_vertices_),
       present_(num_steps, 0),
       num_chunks_(static_cast<int>(topology.chunks.size())) {
@@ -98,7 +102,7 @@ bool MovingMesh::AnyPresent() const {
   return std::any_of(present_.begin(), present_.end(), [](std::uint8_t p) { return p != 0; });
 }
 
-void MovingMesh::Finish() {
+void MovingMesh::Finish(float z_low_m, float z_high_m) {
   FOOTFALL_CHECK(AnyPresent());
   for (int k = 0; k < num_steps_; ++k) {
     if (present_[k]) continue;
@@ -109,34 +113,45 @@ void MovingMesh::Finish() {
     std::span<Eigen::Vector3f> from = Step(nearest);
     std::copy(from.begin(), from.end(), Step(k).begin());
   }
-  // Boxes per step first, then per segment the union of its two ends.
-  std::vector<Eigen::AlignedBox3f> at_step(static_cast<std::size_t>(num_steps_) * num_chunks_);
-  for (int k = 0; k < num_steps_; ++k) {
-    const Eigen::Vector3f* v = vertices_.data() + static_cast<std::size_t>(k) * num_vertices_;
-    for (int c = 0; c < num_chunks_; ++c) {
-      Eigen::AlignedBox3f& box = at_step[k * num_chunks_ + c];
-      for (std::uint32_t index : topology_->chunks[c].vertices) box.extend(v[index]);
-    }
-  }
-  boxes_.resize(static_cast<std::size_t>(num_steps_ - 1) * num_chunks_);
+  boxes_.assign(static_cast<std::size_t>(num_steps_ - 1) * num_chunks_, Eigen::AlignedBox3f());
   chunk_bounds_.assign(num_chunks_, Eigen::AlignedBox3f());
-  for (int k = 0; k + 1 < num_steps_; ++k) {
-    for (int c = 0; c < num_chunks_; ++c) {
+  const auto box_at = [&](int k, const std::vector<std::uint32_t>& vertices) {
+    const Eigen::Vector3f* v = vertices_.data() + static_cast<std::size_t>(k) * num_vertices_;
+    Eigen::AlignedBox3f box;
+    for (std::uint32_t index : vertices) box.extend(v[index]);
+    return box;
+  };
+  for (int c = 0; c < num_chunks_; ++c) {
+    const std::vector<std::uint32_t>& vertices = topology_->chunks[c].vertices;
+    // The heights first (one coordinate): most chunks of a body lie wholly
+    // above a horizontal scanner's plane.
+    float low_m = std::numeric_limits<float>::infinity(), high_m = -low_m;
+    for (int k = 0; k < num_steps_; ++k) {
+      const Eigen::Vector3f* v = vertices_.data() + static_cast<std::size_t>(k) * num_vertices_;
+      for (std::uint32_t index : vertices) {
+        low_m = std::min(low_m, v[index].z());
+        high_m = std::max(high_m, v[index].z());
+      }
+    }
+    if (high_m < z_low_m || low_m > z_high_m) continue;
+    // Per segment the union of the boxes at its two ends.
+    Eigen::AlignedBox3f previous = box_at(0, vertices);
+    for (int k = 0; k + 1 < num_steps_; ++k) {
+      const Eigen::AlignedBox3f next = box_at(k + 1, vertices);
       Eigen::AlignedBox3f& box = boxes_[k * num_chunks_ + c];
-      box = at_step[k * num_chunks_ + c].merged(at_step[(k + 1) * num_chunks_ + c]);
+      box = previous.merged(next);
       chunk_bounds_[c].extend(box);
+      previous = next;
     }
   }
 }
 
-bool MovingMesh::IntersectChunk(int c, const Eigen::Vector3f& origin,
-                                const Eigen::Vector3f& direction, double t_s, float tnear,
-                                float tfar, Hit* hit) const {
-  if (t_s < t0_s_ || t_s > t1_s_) return false;
-  const double f = (t_s - t0_s_) / (t1_s_ - t0_s_) * (num_steps_ - 1);
+bool MovingMesh::IntersectChunk(int c, const Ray& ray, float tnear, float tfar, Hit* hit) const {
+  if (ray.t_s < t0_s_ || ray.t_s > t1_s_) return false;
+  const double f = (ray.t_s - t0_s_) * steps_per_s_;
   const int k = std::clamp(static_cast<int>(f), 0, num_steps_ - 2);
   if (!present_[k] || !present_[k + 1]) return false;
-  if (!RayMeetsBox(origin, direction.cwiseInverse(), tnear, tfar, boxes_[k * num_chunks_ + c])) {
+  if (!RayMeetsBox(ray.origin, ray.inv_direction, tnear, tfar, boxes_[k * num_chunks_ + c])) {
     return false;
   }
   // The chunk's vertices as posed at t_s, then its triangles.
@@ -152,7 +167,8 @@ bool MovingMesh::IntersectChunk(int c, const Eigen::Vector3f& origin,
   bool found = false;
   for (const auto& t : chunk.triangles) {
     Eigen::Vector3f normal = Eigen::Vector3f::Zero();
-    const float s = RayTriangle(origin, direction, posed[t[0]], posed[t[1]], posed[t[2]], &normal);
+    const float s =
+        RayTriangle(ray.origin, ray.direction, posed[t[0]], posed[t[1]], posed[t[2]], &normal);
     if (s >= tnear && s < tfar) {
       tfar = s;
       hit->distance_m = s;

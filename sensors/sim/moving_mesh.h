@@ -1,8 +1,8 @@
 #pragma once
 
 #include <array>
-#include <memory>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -31,6 +31,12 @@ namespace footfall {
 ///
 /// Steps may be marked absent (the object not yet there, or gone): a ray in a
 /// segment with an absent end meets nothing.
+///
+/// Rays meet front faces only (back-face culling halves the triangle tests):
+/// the mesh must be made of closed surfaces with outward, counter-clockwise
+/// triangles, as bodies and vehicle boxes are, and rays must start outside
+/// them. The nearest hit of such a ray is where it enters some surface, a front
+/// face, so culling changes no answer.
 class MovingMesh {
  public:
   static constexpr int kChunk = 8;
@@ -64,21 +70,36 @@ class MovingMesh {
   bool present(int k) const { return present_[k]; }
   bool AnyPresent() const;
 
-  /// Fills absent steps with the nearest present pose and builds the boxes.
+  /// Fills absent steps with the nearest present pose and builds the boxes of
+  /// the chunks that reach into the heights [z_low_m, z_high_m] at some step
+  /// (where rays can meet the mesh, RayCoverage::Heights); the others get an
+  /// empty ChunkBounds and must not be intersected.
   /// @pre AnyPresent(); every present step filled.
-  void Finish();
+  void Finish(float z_low_m = -std::numeric_limits<float>::infinity(),
+              float z_high_m = std::numeric_limits<float>::infinity());
   int num_chunks() const { return num_chunks_; }
-  /// Holds chunk c over the whole motion. @pre Finish() was called.
+  /// Holds chunk c over the whole motion (empty if Finish left it out).
+  /// @pre Finish() was called.
   const Eigen::AlignedBox3f& ChunkBounds(int c) const { return chunk_bounds_[c]; }
 
   struct Hit {
     float distance_m{0.0f};
     Eigen::Vector3f normal{0.0f, 0.0f, 1.0f};  ///< Unnormalised geometric normal.
   };
-  /// The nearest point of chunk c as posed at t_s along origin + s * direction
-  /// with tnear <= s < tfar, if any. @pre Finish() was called.
-  bool IntersectChunk(int c, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
-                      double t_s, float tnear, float tfar, Hit* hit) const;
+  /// A ray with what every chunk test needs of it, computed once.
+  struct Ray {
+    Ray(const Eigen::Vector3f& origin_in, const Eigen::Vector3f& direction_in, double t_s_in)
+        : origin(origin_in), direction(direction_in), inv_direction(direction_in.cwiseInverse()),
+          t_s(t_s_in) {}
+    Eigen::Vector3f origin;
+    Eigen::Vector3f direction;
+    Eigen::Vector3f inv_direction;
+    double t_s;  ///< Firing time.
+  };
+  /// The nearest front-facing point of chunk c as posed at ray.t_s along
+  /// origin + s * direction with tnear <= s < tfar, if any.
+  /// @pre Finish() was called.
+  bool IntersectChunk(int c, const Ray& ray, float tnear, float tfar, Hit* hit) const;
 
  private:
   const Topology* topology_;
@@ -86,6 +107,7 @@ class MovingMesh {
   int num_steps_;
   double t0_s_;
   double t1_s_;
+  double steps_per_s_;  // (num_steps - 1) / (t1 - t0)
   std::vector<Eigen::Vector3f> vertices_;  // num_steps * num_vertices
   std::vector<std::uint8_t> present_;
   int num_chunks_;

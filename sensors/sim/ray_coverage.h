@@ -20,10 +20,12 @@ using TimeInterval = std::pair<double, double>;
 /// way) therefore costs some thirty times what the rays need.
 ///
 /// The rays of a window are binned by the horizontal azimuth of their direction
-/// (kNumBins equal bins), each bin keeping the time intervals of its rays: a ray
+/// (kNumBins equal bins; the azimuth from ApproxAtan2, so that queries take one
+/// bin more on each side), each bin keeping the time intervals of its rays: a ray
 /// within `join_s` of the bin's latest extends its last interval, a later one
-/// opens a new interval (the sensor looking that way again one turn later). An object whose horizontal extent lies within the disc (c, r) can be
-/// met by a ray only if that ray's horizontal line passes within r of c; a ray
+/// opens a new interval (the sensor looking that way again one turn later). An
+/// object whose horizontal extent lies within the disc (c, r) can be met by a
+/// ray only if that ray's horizontal line passes within r of c; a ray
 /// leaving from at most `spread` beside the sensor's reference point o then has
 /// its azimuth within asin((r + spread) / |c - o|) of the direction from o to
 /// c, so the times of the bins of that angular interval contain every ray that
@@ -38,6 +40,13 @@ class RayCoverage {
   /// @param join_s see above. @pre join_s >= 0.
   RayCoverage(const Eigen::Vector2d& origin_W, double join_s);
 
+  /// Forgets every ray (keeping the memory, for the next window's).
+  void Clear();
+  /// Adds the rays of `later`, a coverage of the same sensor whose rays all
+  /// came after this one's: the result is as if they had been added here.
+  /// @pre the same origin and join_s.
+  void Merge(const RayCoverage& later);
+
   /// Records a ray from `origin_W` in direction `direction_W` fired at `t_s`;
   /// rays should come in firing order (others only cost more intervals).
   void Add(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W, double t_s);
@@ -47,18 +56,48 @@ class RayCoverage {
   void Intervals(const Eigen::Vector2d& centre_W, double radius_m,
                  std::vector<TimeInterval>* out) const;
 
+  /// The heights [first, second] at which those rays may pass over that disc
+  /// (an empty range, first > second, if none does): each bin keeps the
+  /// extremes of its rays' origin heights and slopes (rise per horizontal
+  /// metre), and a ray crosses the disc at horizontal distances from its origin
+  /// within the disc's distance from the sensor, plus or minus radius and
+  /// spread. What a horizontal LD-A can meet of a person is the ankles; an
+  /// HDL-64E's fan reaches every height.
+  std::pair<double, double> Heights(const Eigen::Vector2d& centre_W, double radius_m) const;
+
  private:
+  // The bins whose rays may pass over the disc: bins_[(first + i) % kNumBins]
+  // for i < count; and the horizontal distances at which they can.
+  struct BinRange {
+    int first{0};
+    int count{kNumBins};
+    double near_m{0.0};
+    double far_m{0.0};
+  };
+  struct Slopes {
+    double z_min{1e300};
+    double z_max{-1e300};
+    double slope_min{1e300};
+    double slope_max{-1e300};
+  };
   int BinOf(double azimuth_rad) const;
+  BinRange BinsOver(const Eigen::Vector2d& centre_W, double radius_m) const;
   void AddTo(std::vector<TimeInterval>& intervals, double t_s) const;
+  void AddTo(std::vector<TimeInterval>& intervals, const TimeInterval& later) const;
 
   Eigen::Vector2d origin_W_;
   double join_s_;
   double spread_m_{0.0};  // farthest horizontal ray origin from origin_W_
   std::vector<std::vector<TimeInterval>> bins_;
+  std::vector<Slopes> slopes_;  // by bin
   // Rays with no horizontal direction (straight up or down) meet only what is
   // above or below the sensor: they count in every direction.
   std::vector<TimeInterval> vertical_;
 };
+
+/// atan2(y, x) within 0.0016 rad (0.09 degrees, under a bin), at a fraction of
+/// its cost: RayCoverage bins every ray with it.
+double ApproxAtan2(double y, double x);
 
 /// Sorts `intervals` and merges those that overlap or lie less than `gap_s`
 /// apart. @pre gap_s >= 0.

@@ -1,5 +1,5 @@
 // Cost of the laser models on a crowded scene: about 200 persons walking across
-// the test plaza (four flows of 60 persons/min, 60 s of warm-up), walls,
+// the test plaza (four flows of 105 persons/min, 60 s of warm-up), walls,
 // boxes, pillars, a fence and trees. One benchmark iteration is one HDL-64E
 // revolution (0.1 s of scenario time; the crowd's own advance is not timed):
 //   rays_per_s  - firings cast per wall second;
@@ -16,6 +16,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "base/malloc_tuning.h"
 #include "sensor_test_util.h"
 
 namespace footfall {
@@ -23,7 +24,7 @@ namespace {
 
 constexpr double kWarmUpS = 60.0;
 constexpr double kSweepS = 0.1;
-constexpr double kFlowPerMin = 60.0;
+constexpr double kFlowPerMin = 105.0;
 
 SceneConfig BenchScene() {
   SceneConfig scene;
@@ -167,4 +168,12 @@ BENCHMARK(BM_LdaFull)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMilliseco
 }  // namespace
 }  // namespace footfall
 
-BENCHMARK_MAIN();
+// As footfall's own main does (base/malloc_tuning.h).
+int main(int argc, char** argv) {
+  footfall::KeepFreedMemory();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -5,16 +5,16 @@
 namespace footfall {
 namespace {
 
-// One triangle in the plane x = x0 + v t, spanning y, z in [0, 1], posed at
-// three steps over [0, 1] s.
+// One triangle in the plane x = x0 + v t, spanning y, z in [0, 1], facing -x
+// (counter-clockwise seen from there), posed at three steps over [0, 1] s.
 MovingMesh MovingWall(const MovingMesh::Topology& topology, double speed_mps) {
   MovingMesh mesh(topology, 3, 0.0, 1.0);
   for (int k = 0; k < 3; ++k) {
     const float x = static_cast<float>(2.0 + speed_mps * mesh.StepTime(k));
     std::span<Eigen::Vector3f> v = mesh.Step(k);
     v[0] = {x, 0.0f, 0.0f};
-    v[1] = {x, 1.0f, 0.0f};
-    v[2] = {x, 0.0f, 1.0f};
+    v[1] = {x, 0.0f, 1.0f};
+    v[2] = {x, 1.0f, 0.0f};
     mesh.SetPresent(k, true);
   }
   return mesh;
@@ -32,7 +32,7 @@ TEST(MovingMeshTest, ARayMeetsTheSurfaceWhereItIsAtTheRaysTime) {
   const Eigen::Vector3f origin(0.0f, 0.2f, 0.2f), direction(1.0f, 0.0f, 0.0f);
   for (const double t_s : {0.0, 0.3, 0.5, 0.77, 1.0}) {
     MovingMesh::Hit hit;
-    ASSERT_TRUE(mesh.IntersectChunk(0, origin, direction, t_s, 0.0f, 100.0f, &hit)) << t_s;
+    ASSERT_TRUE(mesh.IntersectChunk(0, {origin, direction, t_s}, 0.0f, 100.0f, &hit)) << t_s;
     EXPECT_NEAR(hit.distance_m, 2.0 + 0.5 * t_s, 1e-5) << t_s;
     EXPECT_NEAR(std::abs(hit.normal.normalized().x()), 1.0, 1e-6);
   }
@@ -43,10 +43,19 @@ TEST(MovingMeshTest, NothingOutsideItsTimeOrReachOrBehindTheRay) {
   mesh.Finish();
   MovingMesh::Hit hit;
   const Eigen::Vector3f direction(1.0f, 0.0f, 0.0f);
-  EXPECT_FALSE(mesh.IntersectChunk(0, {0.0f, 0.2f, 0.2f}, direction, 1.01, 0.0f, 100.0f, &hit));
-  EXPECT_FALSE(mesh.IntersectChunk(0, {0.0f, 0.2f, 0.2f}, direction, 0.5, 0.0f, 2.0f, &hit));
-  EXPECT_FALSE(mesh.IntersectChunk(0, {3.0f, 0.2f, 0.2f}, direction, 0.5, 0.0f, 100.0f, &hit));
-  EXPECT_FALSE(mesh.IntersectChunk(0, {0.0f, 0.8f, 0.8f}, direction, 0.5, 0.0f, 100.0f, &hit));
+  EXPECT_FALSE(mesh.IntersectChunk(0, {{0.0f, 0.2f, 0.2f}, direction, 1.01}, 0.0f, 100.0f, &hit));
+  EXPECT_FALSE(mesh.IntersectChunk(0, {{0.0f, 0.2f, 0.2f}, direction, 0.5}, 0.0f, 2.0f, &hit));
+  EXPECT_FALSE(mesh.IntersectChunk(0, {{3.0f, 0.2f, 0.2f}, direction, 0.5}, 0.0f, 100.0f, &hit));
+  EXPECT_FALSE(mesh.IntersectChunk(0, {{0.0f, 0.8f, 0.8f}, direction, 0.5}, 0.0f, 100.0f, &hit));
+}
+
+TEST(MovingMeshTest, ARayMeetsOnlyFrontFaces) {
+  MovingMesh mesh = MovingWall(OneTriangle(), 0.0);
+  mesh.Finish();
+  MovingMesh::Hit hit;
+  const Eigen::Vector3f backwards(-1.0f, 0.0f, 0.0f);
+  EXPECT_FALSE(mesh.IntersectChunk(0, {{4.0f, 0.2f, 0.2f}, backwards, 0.5}, 0.0f, 100.0f, &hit));
+  EXPECT_TRUE(mesh.IntersectChunk(0, {{0.0f, 0.2f, 0.2f}, -backwards, 0.5}, 0.0f, 100.0f, &hit));
 }
 
 TEST(MovingMeshTest, AnAbsentStepHidesItsSegments) {
@@ -55,8 +64,8 @@ TEST(MovingMeshTest, AnAbsentStepHidesItsSegments) {
   mesh.Finish();
   MovingMesh::Hit hit;
   const Eigen::Vector3f origin(0.0f, 0.2f, 0.2f), direction(1.0f, 0.0f, 0.0f);
-  EXPECT_TRUE(mesh.IntersectChunk(0, origin, direction, 0.25, 0.0f, 100.0f, &hit));
-  EXPECT_FALSE(mesh.IntersectChunk(0, origin, direction, 0.75, 0.0f, 100.0f, &hit));
+  EXPECT_TRUE(mesh.IntersectChunk(0, {origin, direction, 0.25}, 0.0f, 100.0f, &hit));
+  EXPECT_FALSE(mesh.IntersectChunk(0, {origin, direction, 0.75}, 0.0f, 100.0f, &hit));
 }
 
 TEST(MovingMeshTest, ChunksHoldTheirTrianglesThroughTheMotion) {
