@@ -112,5 +112,58 @@ TEST(GapLinkTest, BridgesAnOcclusionAtWalkingSpeedOnly) {
   EXPECT_NEAR(links[0].delta_energy, -90.0, 1e-9);
 }
 
+// A walker under-detected for 2 s (windows 4 to 7): with lambda_track 90/s the
+// straight link costs -150 + 90 * 2 = +30 and is no candidate; 60 moving
+// points on the straight piece in the gap, that no tracklet took, are
+// explained by it (E = 0 each, so -60 in Eq. 6; 3 per 0.1 s, under the bound
+// of lambda_track * gap_data_bin_s = 9 per bin): -30, a candidate. The same
+// points 1 m off the piece (beyond r_out), or on it but before the gap, add
+// nothing; 60 in one burst of 0.1 s (a passing car's returns) count 9, so
+// +21; with gap_data_term off they are not counted.
+TEST(GapLinkTest, CountsTheUnexplainedPointsOfTheGap) {
+  const SdatTrajectory x = Straight(0, 3, {0, 0}, {1, 0});  // ends at t = 2 s, (2, 0)
+  const SdatTrajectory y = Straight(8, 10, {4, 0}, {1, 0});  // starts at t = 4 s, (4, 0)
+  SdatConfig config;
+  config.lambda_track_per_s = 90;
+  std::vector<SpaceTimePoint> on, off, before, burst;
+  for (int i = 0; i < 60; ++i) {
+    const double t_s = 2.0 + (i + 0.5) * 2.0 / 60;
+    on.push_back({.p_W = {t_s, 0.0}, .t_s = t_s});
+    off.push_back({.p_W = {t_s, 1.0}, .t_s = t_s});
+    before.push_back({.p_W = {t_s - 2.0, 0.0}, .t_s = t_s - 2.0});
+    const double t_burst_s = 3.0 + (i + 0.5) * 0.1 / 60;
+    burst.push_back({.p_W = {t_burst_s, 0.0}, .t_s = t_burst_s});
+  }
+  const SdatEnergy energy{config};
+  EXPECT_TRUE(GapLinkCandidates({&x}, {&y}, energy).empty());
+  EXPECT_TRUE(GapLinkCandidates({&x}, {&y}, energy, off).empty());
+  EXPECT_TRUE(GapLinkCandidates({&x}, {&y}, energy, before).empty());
+  EXPECT_TRUE(GapLinkCandidates({&x}, {&y}, energy, burst).empty());
+  const std::vector<Link> links = GapLinkCandidates({&x}, {&y}, energy, on);
+  ASSERT_EQ(links.size(), 1u);
+  EXPECT_NEAR(links[0].delta_energy, -30.0, 1e-9);
+  config.gap_data_term = false;
+  EXPECT_TRUE(GapLinkCandidates({&x}, {&y}, SdatEnergy{config}, on).empty());
+}
+
+// Tracklet 0 ends a person's track (energy -200), tracklet 1 is a spurious
+// one beside it (energy +30: alone it is dropped); both can continue into
+// tracklet 0 of the next window, the spurious one more cheaply (-50 against
+// -40). By dE alone the spurious one takes it and the person's track ends
+// there; counting that the spurious trajectory is dropped without a link,
+// its link gains only -50 + 30 = -20, and the person's track continues. The
+// chosen link keeps its own dE.
+TEST(SelectLinksTest, ALinkFromATrajectoryThatWouldBeDroppedGainsLess) {
+  const std::vector<Link> candidates = {{0, 0, -40.0}, {1, 0, -50.0}};
+  ASSERT_EQ(SelectLinks(candidates).size(), 1u);
+  EXPECT_EQ(SelectLinks(candidates)[0].from, 1);
+  const std::vector<Link> chosen = SelectLinks(candidates, {-200.0, 30.0});
+  ASSERT_EQ(chosen.size(), 1u);
+  EXPECT_EQ(chosen[0].from, 0);
+  EXPECT_DOUBLE_EQ(chosen[0].delta_energy, -40.0);
+  // A link that gains nothing over dropping its trajectory is not made.
+  EXPECT_TRUE(SelectLinks({{1, 0, -50.0}}, {-200.0, 60.0}).empty());
+}
+
 }  // namespace
 }  // namespace footfall

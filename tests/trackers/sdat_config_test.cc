@@ -16,8 +16,8 @@ TEST(SdatConfigTest, DefaultsAreValidAndRoundTrip) {
   const std::string yaml = Archive::ForWriting().WriteRoot(defaults);
   const SdatConfig read = ReadYamlText<SdatConfig>(yaml);
   EXPECT_EQ(Archive::ForWriting().WriteRoot(read), yaml);
-  EXPECT_NEAR(defaults.nearest_point.window_begin_s(), 1.0 / 3.0, 1e-12);  // sz / sp
-  EXPECT_NEAR(defaults.nearest_point.window_end_s(), 1.0 / 3.0 + 0.5, 1e-12);
+  EXPECT_NEAR(defaults.nearest_point.window_begin_s(), 2.0 / 3.0, 1e-12);  // sz / sp
+  EXPECT_NEAR(defaults.nearest_point.window_end_s(), 2.0 / 3.0 + 0.5, 1e-12);
 }
 
 TEST(SdatConfigTest, RejectsBadValuesByName) {
@@ -33,6 +33,10 @@ TEST(SdatConfigTest, RejectsBadValuesByName) {
               ThrowsMessage<InputError>(HasSubstr("window_s")));
   EXPECT_THAT([] { ReadYamlText<SdatConfig>("num_threads: -1\n"); },
               ThrowsMessage<InputError>(HasSubstr("num_threads")));
+  EXPECT_THAT([] { ReadYamlText<SdatConfig>("gap_data_bin_s: 0\n"); },
+              ThrowsMessage<InputError>(HasSubstr("gap_data_bin_s")));
+  EXPECT_THAT([] { ReadYamlText<SdatConfig>("gap_data_bin_s: 1\n"); },
+              ThrowsMessage<InputError>(HasSubstr("gap_data_bin_s must not exceed window_s")));
   EXPECT_THAT([] { ReadYamlText<SdatConfig>("lambda_trak_per_s: 1\n"); },
               ThrowsMessage<InputError>(HasSubstr("lambda_trak_per_s")));
 }

@@ -9,11 +9,18 @@
 namespace footfall {
 namespace {
 
+// The paper's Eq. 1 values (sp 1.5 m/s; our default is 0.75, sdat_config.h).
+NearestPointConfig PaperValues() {
+  NearestPointConfig config;
+  config.pedestrian_speed_mps = 1.5;
+  return config;
+}
+
 // 21 sweeps at 10 Hz of one return each, at t = k / 10 + 0.05; in the sweeps
 // listed in `present` the return lies at (5, 0, 1), in the others 100 m away
 // (within no one's radius). Returns whether sweep 10's return is moving.
-bool MiddleIsMoving(const std::set<int>& present) {
-  NearestPointDetector detector(NearestPointConfig{}, 1000.0);
+bool MiddleIsMoving(const std::set<int>& present, const NearestPointConfig& config = PaperValues()) {
+  NearestPointDetector detector(config, 1000.0);
   std::vector<LabelledSweep> out;
   for (int k = 0; k <= 20; ++k) {
     LaserSweep s;
@@ -49,11 +56,16 @@ TEST(NearestPointDetectorTest, CountsNeighboursOnlyInTheWindowOfEquationOne) {
   EXPECT_FALSE(MiddleIsMoving({6, 10, 15}));
   // One neighbour (0.8 s after) is not enough.
   EXPECT_TRUE(MiddleIsMoving({10, 18}));
+  // The default sp 0.75 m/s: 0.667 s < |T - t| < 1.167 s. Present 0.4 and 0.5
+  // s away is now within the object's own volume: moving; 0.7 and 0.8 s
+  // before: static.
+  EXPECT_TRUE(MiddleIsMoving({6, 10, 15}, NearestPointConfig{}));
+  EXPECT_FALSE(MiddleIsMoving({2, 3, 10}, NearestPointConfig{}));
 }
 
 TEST(NearestPointDetectorTest, HandsBackEverySweepInOrderOnceItsWindowHasArrived) {
   const std::vector<LaserSweep> sweeps = testing::SdatScene::Sweeps(12);
-  NearestPointDetector detector(NearestPointConfig{}, 30.0);
+  NearestPointDetector detector(PaperValues(), 30.0);
   std::vector<std::int64_t> order;
   for (int k = 0; k < 12; ++k) {
     for (const LabelledSweep& l : detector.Add(sweeps[k])) {
@@ -73,10 +85,12 @@ TEST(NearestPointDetectorTest, HandsBackEverySweepInOrderOnceItsWindowHasArrived
 // - the fence is hit by 40% of its rays, so a fence return has on average 4 of
 //   10 window sweeps as neighbours; fewer than 2 has probability 0.6^10 +
 //   10 * 0.4 * 0.6^9 = 4.6%: at most 10% false moving;
-// - people walk 1.13 m/s: after 0.333 s the seen arc has moved 0.38 m, more
-//   than the 0.2 m radius: nearly all moving (at least 90%);
-// - the car's side stays under the same ray for 0.4 s, so a return near the
-//   end of that overlaps one 0.35-0.4 s later: most (at least 60%) moving.
+// - people walk 1.13 m/s: after sz/sp = 0.667 s the seen arc has moved 0.75 m,
+//   more than the 0.2 m radius: nearly all moving (at least 90%);
+// - the car's side stays under the same ray for 0.4 s, less than sz/sp, so it
+//   overlaps none of its own returns in the window (at the paper's 0.333 s a
+//   return near the end of that overlapped one 0.35-0.4 s later): most (at
+//   least 60%) moving.
 TEST(NearestPointDetectorTest, SyntheticSceneLabels) {
   const std::vector<LaserSweep> sweeps = testing::SdatScene::Sweeps(40);
   NearestPointDetector detector(NearestPointConfig{}, 30.0);

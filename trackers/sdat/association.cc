@@ -54,7 +54,8 @@ std::vector<Link> ConsecutiveLinkCandidates(
 
 std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& ends,
                                     const std::vector<const SdatTrajectory*>& starts,
-                                    const SdatEnergy& energy) {
+                                    const SdatEnergy& energy,
+                                    const std::vector<SpaceTimePoint>& gap_points) {
   const SdatConfig& c = energy.config();
   std::vector<Link> links;
   for (std::size_t i = 0; i < ends.size(); ++i) {
@@ -69,9 +70,36 @@ std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& en
       if (gap_s <= 0.0 || !energy.SpeedAllowed(x.p_W[n - 1], y.p_W[0], gap_s)) continue;
       const Eigen::Vector2d v_gap = (y.p_W[0] - x.p_W[n - 1]) / gap_s;
       const Eigen::Vector2d v_out = (y.p_W[1] - y.p_W[0]) / (y.t_s[1] - y.t_s[0]);
-      const double de = -c.lambda_traj + energy.DensityTerm(gap_s) +
-                        c.lambda_rigid_per_m * c.window_s *
-                            ((v_gap - v_in).norm() + (v_out - v_gap).norm());
+      double de = -c.lambda_traj + energy.DensityTerm(gap_s) +
+                  c.lambda_rigid_per_m * c.window_s *
+                      ((v_gap - v_in).norm() + (v_out - v_gap).norm());
+      if (c.gap_data_term) {
+        // Only points in the gap's time span, near the straight piece (its
+        // bounding box padded by r_out; the others add nothing to Eq. 6).
+        const Eigen::Vector2d pad(c.r_out_m, c.r_out_m);
+        const Eigen::Vector2d lo = x.p_W[n - 1].cwiseMin(y.p_W[0]) - pad;
+        const Eigen::Vector2d hi = x.p_W[n - 1].cwiseMax(y.p_W[0]) + pad;
+        std::vector<SpaceTimePoint> in_gap;
+        for (const SpaceTimePoint& p : gap_points) {
+          if (p.t_s >= x.t_s[n - 1] && p.t_s < y.t_s[0] && (p.p_W.array() >= lo.array()).all() &&
+              (p.p_W.array() <= hi.array()).all()) {
+            in_gap.push_back(p);
+          }
+        }
+        // Each gap_data_bin_s of the gap is credited at most its density term:
+        // points that explain more than lambda_track asks are not an
+        // under-detected pedestrian (RANSAC would have taken them) but a
+        // burst of clutter the piece crosses, such as a passing car's returns.
+        std::map<int, std::vector<SpaceTimePoint>> bins;
+        for (const SpaceTimePoint& p : in_gap) {
+          bins[static_cast<int>(std::floor((p.t_s - x.t_s[n - 1]) / c.gap_data_bin_s))]
+              .push_back(p);
+        }
+        for (const auto& [bin, points] : bins) {
+          de += std::max(-energy.DensityTerm(c.gap_data_bin_s),
+                         energy.DataTerm(points, x.p_W[n - 1], y.p_W[0], x.t_s[n - 1], y.t_s[0]));
+        }
+      }
       if (de < 0.0) {
         links.push_back({.from = static_cast<int>(i), .to = static_cast<int>(k), .delta_energy = de});
       }
@@ -117,6 +145,22 @@ std::vector<std::vector<int>> ConflictComponents(const std::vector<Link>& candid
 }
 
 }  // namespace
+
+std::vector<Link> SelectLinks(const std::vector<Link>& candidates,
+                              const std::vector<double>& from_energy) {
+  std::vector<Link> gaining;
+  std::map<std::pair<int, int>, double> own;
+  for (const Link& link : candidates) {
+    const double gain = link.delta_energy + std::max(0.0, from_energy.at(link.from));
+    if (gain < 0.0) {
+      gaining.push_back({.from = link.from, .to = link.to, .delta_energy = gain});
+      own[{link.from, link.to}] = link.delta_energy;
+    }
+  }
+  std::vector<Link> chosen = SelectLinks(gaining);
+  for (Link& link : chosen) link.delta_energy = own.at({link.from, link.to});
+  return chosen;
+}
 
 std::vector<Link> SelectLinks(const std::vector<Link>& candidates) {
   std::vector<Link> chosen;

@@ -45,10 +45,16 @@ std::vector<Link> ConsecutiveLinkCandidates(const std::vector<const Tracklet*>& 
 /// (lambda_rigid times window_s times the change of velocity, which is the
 /// paper's ||P_c-1 P_c - P_c P_c+1|| for equal spacing). Links faster than
 /// max_speed_mps are not candidates; only dE < 0 is returned.
+/// With config.gap_data_term, dE also has the data term (Eq. 5, E(x_i) - E_m)
+/// of the `gap_points` (moving points that no tracklet took) that fall within
+/// the gap in time, against the straight piece: points within r_out of it
+/// lower dE, the others add nothing; each gap_data_bin_s of the gap (from its
+/// start) is credited at most its density term, lambda_track gap_data_bin_s.
 /// @pre each trajectory has at least two control points.
 std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& ends,
                                     const std::vector<const SdatTrajectory*>& starts,
-                                    const SdatEnergy& energy);
+                                    const SdatEnergy& energy,
+                                    const std::vector<SpaceTimePoint>& gap_points = {});
 
 /// The best compatible set of links: a maximum-weight clique (Cliquer) of the
 /// graph with one vertex per candidate, weighted by its energy reduction, and
@@ -60,6 +66,19 @@ std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& en
 /// exponentially with every candidate of the window. Returns the chosen links
 /// sorted by (from, to).
 std::vector<Link> SelectLinks(const std::vector<Link>& candidates);
+
+/// SelectLinks, weighing each candidate by what it gains over the alternative
+/// in Eq. 6 when the trajectory it continues has a positive energy
+/// (`from_energy[link.from]`, its terms of Eq. 6 so far): such a trajectory
+/// raises the energy on its own, so without the link it is dropped (Finish
+/// keeps only negative ones), and the link gains dE + from_energy, not dE.
+/// Without this, a spurious tracklet of a few dozen points that ends next to
+/// a person's track wins that person's next tracklet whenever its own link is
+/// cheaper, and the person's track ends there (an identity switch). Only
+/// candidates that still gain are selected; the chosen links keep their own
+/// dE (the change of Eq. 6 they make to the trajectory).
+std::vector<Link> SelectLinks(const std::vector<Link>& candidates,
+                              const std::vector<double>& from_energy);
 
 inline constexpr double kWeightPerEnergy = 100.0;
 

@@ -187,6 +187,12 @@ class Extractor {
     return found;
   }
 
+  void Unexplained(std::vector<SpaceTimePoint>* out) const {
+    for (std::size_t i = 0; i < w_.points.size(); ++i) {
+      if (alive_[i]) out->push_back(w_.points[i]);
+    }
+  }
+
  private:
   const ControlWindow& w_;
   const SdatEnergy& e_;
@@ -199,9 +205,14 @@ class Extractor {
 }  // namespace
 
 std::vector<Tracklet> ExtractTracklets(const ControlWindow& window, const SdatEnergy& energy,
-                                       std::mt19937_64& rng) {
+                                       std::mt19937_64& rng,
+                                       std::vector<SpaceTimePoint>* unexplained) {
+  if (unexplained != nullptr) unexplained->clear();
   if (window.points.empty()) return {};
-  return Extractor(window, energy).Run(rng);
+  Extractor extractor(window, energy);
+  std::vector<Tracklet> found = extractor.Run(rng);
+  if (unexplained != nullptr) extractor.Unexplained(unexplained);
+  return found;
 }
 
 }  // namespace footfall

@@ -30,8 +30,10 @@ struct ControlWindow {
 /// over the points left. The best segment is refined by least squares on its
 /// inliers (kept when that lowers dE), added when dE < 0, and its inliers
 /// (d < r_out) are removed; extraction stops when the best dE is not negative.
-/// Deterministic for a given `rng` state.
+/// Deterministic for a given `rng` state. When `unexplained` is given, it
+/// receives the window's points that no tracklet took, in their input order.
 std::vector<Tracklet> ExtractTracklets(const ControlWindow& window, const SdatEnergy& energy,
-                                       std::mt19937_64& rng);
+                                       std::mt19937_64& rng,
+                                       std::vector<SpaceTimePoint>* unexplained = nullptr);
 
 }  // namespace footfall

@@ -35,10 +35,14 @@ void SdatConfig::Serialize(Archive& a) {
   a.VisitChoice("endpoint_merge", &endpoint_merge, {"inlier_weighted", "midpoint"});
   a.Visit("max_link_distance_m", &max_link_distance_m, Positive());
   a.Visit("max_gap_windows", &max_gap_windows, AtLeast(0));
+  a.Visit("gap_data_term", &gap_data_term);
+  a.Visit("gap_data_bin_s", &gap_data_bin_s, Positive());
+  a.Visit("count_ending_energy", &count_ending_energy);
   a.Visit("min_track_duration_s", &min_track_duration_s, NonNegative());
   a.Visit("min_track_displacement_m", &min_track_displacement_m, NonNegative());
   a.Visit("num_threads", &num_threads, AtLeast(0));
   a.Require(r_out_m > r_in_m, "r_out_m must exceed r_in_m (Eq. 5)");
+  a.Require(gap_data_bin_s <= window_s, "gap_data_bin_s must not exceed window_s");
 }
 
 }  // namespace footfall

@@ -18,8 +18,16 @@ namespace footfall {
 struct NearestPointConfig {
   /// sz: planimetric diameter of a pedestrian (paper: 0.5 m). @pre > 0
   double pedestrian_size_m{0.5};
-  /// sp: average walking speed (paper: 1.5 m/s). @pre > 0
-  double pedestrian_speed_mps{1.5};
+  /// sp (paper: 1.5 m/s, "average speed"; chosen 0.75 m/s). sz / sp is how
+  /// long a pedestrian takes to leave their own volume, so sp is in effect the
+  /// slowest walker whose returns are moving: one walking at v has moved
+  /// v sz / sp when the window opens, and within neighbour_radius_m (0.2 m) of
+  /// their own surface their returns are static, so below about 0.4 sp (0.6
+  /// m/s at the paper's value). People slowed by a crowd walk 0.5-0.9 m/s:
+  /// with 1.5 m/s Nearest-point lost them for seconds (polyterrasse, 3 of 12
+  /// identity switches a minute); with 0.75 m/s the window is 0.67-1.17 s and
+  /// the detector 0.35 s later. docs/sdat.md has the measurements. @pre > 0
+  double pedestrian_speed_mps{0.75};
   /// dt of Eq. 1: minimal time gap between two objects occupying the same space
   /// (paper: "e.g. 0.5 s"). @pre > 0
   double min_gap_s{0.5};
@@ -146,6 +154,28 @@ struct SdatConfig {
   /// Semi-global pass: a track end may be linked to a track start up to this
   /// many empty windows later (Sec. 3.3.2: "a few"; chosen 4 = 2 s). @pre >= 0
   int max_gap_windows{4};
+  /// Whether a semi-global link also counts the moving points of the gap that
+  /// no tracklet took: the straight piece across the gap explains them, and
+  /// Eq. 6 sums E(x_i) - E_m over every point a trajectory explains (our
+  /// reading of Sec. 3.3.2, which leaves the energy of these links open; the
+  /// paper bridges "occlusions or under detections", and an under-detected
+  /// person leaves some moving points, too few for a tracklet). Off: only
+  /// lambda_traj, the gap's density term and the smoothness at both junctions.
+  bool gap_data_term{true};
+  /// The gap's points are credited per bin of this length, each at most its
+  /// density term lambda_track * gap_data_bin_s (chosen 0.1 s, one sweep at
+  /// 10 Hz): an under-detected walker leaves a few points a sweep, a passing
+  /// car hundreds in one or two. Without the bound, links on paris_square
+  /// rode on the returns of cars at up to max_speed_mps: 71 tracks, MOTA
+  /// 20 % (57 % with gap_data_term off, 55 % with the bound; docs/sdat.md).
+  /// @pre in (0, window_s]
+  double gap_data_bin_s{0.1};
+  /// Whether links are selected by what they gain over dropping the
+  /// trajectory they continue when that trajectory's energy is positive
+  /// (SelectLinks with from_energy; our reading of Eq. 6 for the windowed
+  /// optimisation: such a trajectory is removed at the end unless linked).
+  /// Off: by their dE alone, as each pair of windows in isolation.
+  bool count_ending_energy{true};
   /// Tracks shorter than this are dropped at the end (our addition, like the
   /// model-selection term it removes single-window pieces: a tracklet inside a
   /// passing car, a person glimpsed once). @pre >= 0

@@ -123,23 +123,27 @@ void SdatTracker::CompleteWindow(int c) {
 // stream, then their association one after another in window order.
 void SdatTracker::ProcessComplete() {
   std::vector<std::vector<Tracklet>> found(complete_.size());
+  std::vector<std::vector<SpaceTimePoint>> unexplained(complete_.size());
+  const bool keep_unexplained = config_.gap_data_term && config_.max_gap_windows > 0;
   {
     StageTimer timer(&stats_.ransac_s);
     arena_->arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, complete_.size(), [&](std::size_t i) {
         std::mt19937_64 rng =
             DeriveRng(seed_, "sdat/ransac/" + std::to_string(complete_[i].index));
-        found[i] = ExtractTracklets(complete_[i], energy_, rng);
+        found[i] = ExtractTracklets(complete_[i], energy_, rng,
+                                    keep_unexplained ? &unexplained[i] : nullptr);
       });
     });
   }
   for (std::size_t i = 0; i < complete_.size(); ++i) {
-    Associate(complete_[i].index, std::move(found[i]));
+    Associate(complete_[i].index, std::move(found[i]), std::move(unexplained[i]));
   }
   complete_.clear();
 }
 
-void SdatTracker::Associate(int c, std::vector<Tracklet> found) {
+void SdatTracker::Associate(int c, std::vector<Tracklet> found,
+                            std::vector<SpaceTimePoint> unexplained) {
   ++stats_.windows;
   stats_.tracklets += static_cast<std::int64_t>(found.size());
   std::vector<int> current;
@@ -162,15 +166,17 @@ void SdatTracker::Associate(int c, std::vector<Tracklet> found) {
     if (!current.empty() && !previous_.empty()) {
       std::vector<const Tracklet*> ending, starting;
       std::vector<std::optional<Eigen::Vector2d>> before;
+      std::vector<double> ending_energy;
       for (int i : current) {
         ending.push_back(&tracklets_[i]);
         const SdatTrajectory& x = open_.at(trajectory_of_.at(i));
+        ending_energy.push_back(config_.count_ending_energy ? x.energy : 0.0);
         before.push_back(x.p_W.size() >= 3 ? std::optional(x.p_W[x.p_W.size() - 3])
                                            : std::nullopt);
       }
       for (int k : previous_) starting.push_back(&tracklets_[k]);
-      for (const Link& link :
-           SelectLinks(ConsecutiveLinkCandidates(ending, before, starting, energy_))) {
+      for (const Link& link : SelectLinks(
+               ConsecutiveLinkCandidates(ending, before, starting, energy_), ending_energy)) {
         Tracklet& a = tracklets_[current[link.from]];
         Tracklet& b = tracklets_[previous_[link.to]];
         const Eigen::Vector2d merged = MergedEndpoint(a, b, config_);
@@ -197,6 +203,10 @@ void SdatTracker::Associate(int c, std::vector<Tracklet> found) {
     }
     LinkAcrossGaps(c);
     RetireBefore(c - config_.max_gap_windows);
+    // Window c can lie in the gaps of links made from window c + 2 on, up to
+    // c + 1 + max_gap_windows.
+    if (!unexplained.empty()) unexplained_[c] = std::move(unexplained);
+    unexplained_.erase(unexplained_.begin(), unexplained_.lower_bound(c - config_.max_gap_windows));
   }
 }
 
@@ -212,9 +222,20 @@ void SdatTracker::LinkAcrossGaps(int c) {
   }
   if (end_keys.empty() || start_keys.empty()) return;
   std::vector<const SdatTrajectory*> ends, starts;
-  for (int key : end_keys) ends.push_back(&open_.at(key));
+  std::vector<double> end_energy;
+  for (int key : end_keys) {
+    ends.push_back(&open_.at(key));
+    end_energy.push_back(config_.count_ending_energy ? open_.at(key).energy : 0.0);
+  }
   for (int key : start_keys) starts.push_back(&open_.at(key));
-  const std::vector<Link> links = SelectLinks(GapLinkCandidates(ends, starts, energy_));
+  // The unexplained points of the windows a gap can span: c - 1 - max_gap_windows .. c - 1.
+  std::vector<SpaceTimePoint> gap_points;
+  for (auto it = unexplained_.lower_bound(c - 1 - config_.max_gap_windows);
+       it != unexplained_.end() && it->first < c; ++it) {
+    gap_points.insert(gap_points.end(), it->second.begin(), it->second.end());
+  }
+  const std::vector<Link> links =
+      SelectLinks(GapLinkCandidates(ends, starts, energy_, gap_points), end_energy);
   for (const Link& link : links) {
     SdatTrajectory& x = open_.at(end_keys[link.from]);
     SdatTrajectory& y = open_.at(start_keys[link.to]);

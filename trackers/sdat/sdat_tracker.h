@@ -46,14 +46,17 @@ struct SdatStats {
 ///  4. association with the previous window's tracklets by a maximum-weight
 ///     clique (Sec. 3.3.2), endpoints merged (MergedEndpoint), then the
 ///     semi-global pass linking trajectories across up to max_gap_windows
-///     empty windows;
+///     empty windows (counting the gap's unexplained moving points with
+///     gap_data_term; both selections weigh a link from a trajectory of
+///     positive energy by what it gains over dropping it, count_ending_energy);
 ///  5. at the end, trajectories whose energy (Eq. 6) is not negative, that
 ///     are shorter than min_track_duration_s or that moved less than
 ///     min_track_displacement_m are dropped.
 ///
 /// Memory stays bounded: a window's points are dropped once it has been
 /// associated, so the tracker holds the detector's sweeps (about two Eq. 1
-/// windows) and two control windows of points, plus up to num_threads complete
+/// windows) and two control windows of points, the unexplained points of the
+/// last max_gap_windows + 1 windows, plus up to num_threads complete
 /// windows waiting for RANSAC; what grows is the output
 /// (control points and tracklets, two points per window each).
 /// Deterministic: the RANSAC of window c draws from DeriveRng(seed,
@@ -98,7 +101,7 @@ class SdatTracker {
   void OnLabelled(const LabelledSweep& labelled);
   void CompleteWindow(int c);
   void ProcessComplete();
-  void Associate(int c, std::vector<Tracklet> found);
+  void Associate(int c, std::vector<Tracklet> found, std::vector<SpaceTimePoint> unexplained);
   void LinkAcrossGaps(int c);
   void RetireBefore(int window);
 
@@ -121,6 +124,9 @@ class SdatTracker {
   std::map<int, SdatTrajectory> open_;                     // by first tracklet index
   std::map<int, int> trajectory_of_;                   // tracklet index -> key in open_
   std::vector<SdatTrajectory> closed_;
+  // By window: the moving points no tracklet took, kept for the semi-global
+  // pass (gap_data_term) while a gap can still span their window.
+  std::map<int, std::vector<SpaceTimePoint>> unexplained_;
   SdatStats stats_;
 };
 
