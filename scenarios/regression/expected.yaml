@@ -6,6 +6,6 @@
 tolerance: {mota: 0.01, id_switches: 0, idf1: 0.01}
 cases:
   - {scenario: crossing, tracker: cui_laser, mota: 0.6818, id_switches: 3, idf1: 0.5639}
-  - {scenario: square, tracker: sdat, mota: 0.9375, id_switches: 0, idf1: 0.9677}
+  - {scenario: square, tracker: sdat, mota: 0.9063, id_switches: 0, idf1: 0.9508}
   - {scenario: occlusion, tracker: cui_laser, mota: 0.9238, id_switches: 0, idf1: 0.9608}
-  - {scenario: occlusion, tracker: cui_fusion, mota: 0.9344, id_switches: 0, idf1: 0.9662}
+  - {scenario: occlusion, tracker: cui_fusion, mota: 0.9273, id_switches: 0, idf1: 0.9626}

@@ -128,6 +128,9 @@ void LaserSimulator::AppendColumn(Unit& u, const LaserSensor& sensor, LaserOutpu
 // The blocks cut each sensor's window at times, so that together they hold
 // its firings in order, and their coverages merge into the sensor's.
 void LaserSimulator::GatherFirings(double t_begin_s, double t_end_s) {
+  scratch_firings_.clear();
+  scratch_unit_of_.clear();
+  if (units_.empty()) return;
   const auto per_unit = blocks_.size() / units_.size();
   tbb::parallel_for(std::size_t{0}, blocks_.size(), [&](std::size_t b) {
     Block& block = *blocks_[b];
