@@ -39,7 +39,7 @@ struct SceneRun {
   int relinks{0};
 };
 
-SceneRun RunScene(double change_s) {
+SceneRun RunScene(double change_s, const CuiFusionConfig& fusion_config = {}) {
   Scene scene;
   const Walker walker{.start_W = {-3.0, 3.0}, .velocity_W = {1.2, 0.0}, .step_s = 0.35};
   scene.walkers.push_back(walker);
@@ -57,7 +57,7 @@ SceneRun RunScene(double change_s) {
   const CameraCalibration camera = TestCamera();
   SceneRun run;
   CuiLaserTracker laser(CuiLaserConfig{});
-  CuiFusionTracker fusion(CuiLaserConfig{}, CuiFusionConfig{}, camera);
+  CuiFusionTracker fusion(CuiLaserConfig{}, fusion_config, camera);
   std::size_t next_scan = 0;
   for (int k = 0; k / kFps <= kDurationS; ++k) {
     const double t_s = k / kFps;
@@ -105,6 +105,25 @@ TEST(CuiFusionTrackerTest, AppearanceJoinsTheLaserFragmentsOfOnePerson) {
     EXPECT_LT((t.samples[i].p_W - walker.Body(t.samples[i].t_s)).norm(), 0.35)
         << "t = " << t.samples[i].t_s;
   }
+}
+
+// Mean-shift lands a few centimetres to decimetres off the predicted feet (its
+// depth error, CuiMeanShiftTest); with a neighbourhood smaller than that no
+// result is an observation, and nothing carries the object through the laser
+// gap: its track has a hole there (the default's is whole, test above).
+TEST(CuiFusionTrackerTest, AMeanShiftResultBeyondTheNeighbourhoodIsNoObservation) {
+  CuiFusionConfig config;
+  config.vision_max_offset_m = 1e-4;
+  const SceneRun run = RunScene(/*change_s=*/1e9, config);
+  ASSERT_FALSE(run.fused.empty());
+  int in_gap = 0;
+  for (const Track& t : run.fused) {
+    for (const TrackSample& s : t.samples) {
+      // After the laser trajectory's coasting (max_coast_s, 0.5 s), before it is back.
+      if (s.t_s > kGapFromS + 0.6 && s.t_s < kGapToS) ++in_gap;
+    }
+  }
+  EXPECT_EQ(in_gap, 0);
 }
 
 TEST(CuiFusionTrackerTest, ADifferentlyDressedPersonIsNotJoined) {
