@@ -69,8 +69,6 @@ class FiringRng {
     const double u1 = 1.0 - Uniform();
     return {u1, Uniform()};
   }
-  /// Standard normal.
-  double Normal() { return DrawNormal().Value(); }
 
  private:
   static std::uint64_t Mix(std::uint64_t z) {

@@ -1,7 +1,7 @@
 #pragma once
 
 // The 2D ray casting of the trackers' test scenes (cui_test_util.h,
-// sdat_synthetic_scene.h, sdat_side_by_side_test.cc): distances along a ray
+// sdat_synthetic_scene.h, sdat_cylinder_scene.h): distances along a ray
 // o + s d (|d| = 1) in the ground plane to what it meets first, ahead of o.
 
 #include <cmath>

@@ -1,32 +1,23 @@
 // Two people walking side by side, 0.7 m between their centres (the pairs of
 // scenarios/polyterrasse, `groups` in docs/crowds.md), keep two identities.
 
-#include <cmath>
 #include <cstdio>
-#include <limits>
-#include <random>
 #include <set>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "tests/trackers/ray_cast_2d.h"
+#include "tests/trackers/sdat_cylinder_scene.h"
 #include "trackers/sdat/sdat_tracker.h"
 
 namespace footfall {
 namespace {
 
-using testing::RayCircle;
-using testing::RaySegment;
-
-// A scanner at the origin spins at 10 Hz with 5 horizontal lasers at z = 0.3,
-// 0.6, ..., 1.5 m and 1800 columns (0.2 degrees) per sweep, column j of sweep
-// k firing at k / 10 + j / 18000 s. The two people are cylinders of radius
-// 0.2 m (half the shoulder breadth of a tall adult, docs/bodies.md), centres
-// 0.7 m apart across their heading: x = 1.0 and 1.7, both walking +y at
-// 1.3 m/s from y = 2 at t = 0, so the scanner sees them side by side, 0.3 m
-// of air between them, from 2.2 m away to 15 m. The walls of a 60 m square
-// room give the static scene. Range noise: uniform +-1 cm from a fixed seed.
+// The scene of sdat_cylinder_scene.h with two people of radius 0.2 m (half the
+// shoulder breadth of a tall adult, docs/bodies.md), centres 0.7 m apart across
+// their heading: x = 1.0 and 1.7, both walking +y at 1.3 m/s from y = 2 at
+// t = 0, so the scanner sees them side by side, 0.3 m of air between them,
+// from 2.2 m away to 15 m.
 struct SideBySideScene {
   static constexpr double kSpacingM = 0.7;
   static constexpr double kRadiusM = 0.2;
@@ -37,56 +28,9 @@ struct SideBySideScene {
   }
 
   static std::vector<LaserSweep> Sweeps(int n) {
-    constexpr int kColumns = 1800, kLasers = 5;
-    std::mt19937_64 noise(7);
-    std::uniform_real_distribution<double> range_noise(-0.01, 0.01);
-    const double h = 30.0;
-    const Eigen::Vector2d room[4] = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
-    std::vector<LaserSweep> sweeps;
-    for (int k = 0; k < n; ++k) {
-      LaserSweep sweep;
-      sweep.index = k;
-      sweep.num_lasers = kLasers;
-      sweep.t_start_s = 0.1 * k;
-      sweep.t_end_s = sweep.t_start_s + (kColumns - 1) * 0.1 / kColumns;
-      for (int j = 0; j < kColumns; ++j) {
-        const double t_s = sweep.t_start_s + j * 0.1 / kColumns;
-        const double azimuth_deg = j * 360.0 / kColumns;
-        const Eigen::Vector2d o(0.0, 0.0);
-        const Eigen::Vector2d d(std::cos(azimuth_deg * M_PI / 180),
-                                std::sin(azimuth_deg * M_PI / 180));
-        double range_m = std::numeric_limits<double>::infinity();
-        HitLabel label;
-        for (int w = 0; w < 4; ++w) {
-          const auto s = RaySegment(o, d, room[w], room[(w + 1) % 4]);
-          if (s && *s < range_m) {
-            range_m = *s;
-            label = {HitKind::kStatic, 1};
-          }
-        }
-        for (int id = 1; id <= 2; ++id) {
-          const auto s = RayCircle(o, d, Person(id, t_s), kRadiusM);
-          if (s && *s < range_m) {
-            range_m = *s;
-            label = {HitKind::kPerson, id};
-          }
-        }
-        for (int l = 0; l < kLasers; ++l) {
-          LaserReturn r;
-          r.t_s = t_s;
-          r.beam = l;
-          r.azimuth_deg = azimuth_deg;
-          r.label = label;
-          r.has_return = true;
-          r.range_m = range_m + range_noise(noise);
-          r.p_W = {r.range_m * d.x(), r.range_m * d.y(), 0.3 + 0.3 * l};
-          r.p_S = r.p_W;
-          sweep.returns.push_back(r);
-        }
-      }
-      sweeps.push_back(std::move(sweep));
-    }
-    return sweeps;
+    return testing::CylinderSweeps({[](double t_s) { return Person(1, t_s); },
+                                    [](double t_s) { return Person(2, t_s); }},
+                                   kRadiusM, n);
   }
 };
 
