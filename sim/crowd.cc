@@ -8,6 +8,7 @@
 #include <iostream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <unordered_map>
@@ -21,6 +22,7 @@
 #include "base/input_error.h"
 #include "base/number_text.h"
 #include "base/random.h"
+#include "sim/personal_space.h"
 
 namespace footfall {
 namespace {
@@ -260,6 +262,7 @@ struct Crowd::Impl {
   std::unordered_map<std::string, Tracked> tracked;
   std::unordered_map<std::string, const PersonTrip*> person_trip;
   std::vector<AgentSample> agents;
+  std::optional<PersonalSpace> personal_space;  // set with the config
 
   std::vector<std::string> SumoArgs(std::uint64_t master_seed) const {
     return {"--net-file", config.network.string(),
@@ -314,6 +317,7 @@ Crowd::Crowd(const CrowdConfig& config, std::uint64_t master_seed, double durati
     if (config.network.empty()) throw InputError("crowd.network: a crowd needs a network");
     Impl& s = *impl_;
     s.config = config;
+    s.personal_space.emplace(config.personal_space, config.step_s);
     std::filesystem::create_directories(work_dir);
     s.log_file = work_dir / "sumo.log";
     setenv("SUMO_HOME", kDebianSumoHome, /*overwrite=*/0);
@@ -494,6 +498,7 @@ void Crowd::Impl::Refresh() {
   std::erase_if(tracked, [&](const auto& entry) { return entry.second.seen_at_step != steps; });
   std::sort(agents.begin(), agents.end(),
             [](const AgentSample& a, const AgentSample& b) { return a.id < b.id; });
+  personal_space->Apply(agents);
 }
 
 double Crowd::time_s() const { return static_cast<double>(impl_->steps) * impl_->config.step_s; }

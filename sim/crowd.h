@@ -65,8 +65,9 @@ struct AgentSample {
 /// of its last edge is gone from the next sample on. After duration_s nobody
 /// new departs, and those on their way walk on if stepped further.
 ///
-/// Positions are SUMO's, continuous: see kJumpTolerance_m for the one
-/// correction Crowd makes to them.
+/// Positions are SUMO's, continuous, with two corrections: kJumpTolerance_m
+/// (SUMO's own jumps) and a sidestep where SUMO walks persons through each
+/// other (CrowdConfig::personal_space, sim/personal_space.h).
 ///
 /// Pairs (GroupConfig): one SUMO person, two agents, each at spacing_m / 2 to
 /// the side of SUMO's position across a heading that follows SUMO's with a

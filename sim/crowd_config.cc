@@ -52,6 +52,14 @@ void GroupConfig::Serialize(Archive& a) {
   a.Visit("spacing_m", &spacing_m, Between(0.3, 2));
 }
 
+void PersonalSpaceConfig::Serialize(Archive& a) {
+  a.Visit("min_distance_m", &min_distance_m, Between(0, 2));
+  a.Visit("horizon_s", &horizon_s, Between(0.1, 10));
+  a.Visit("max_sidestep_mps", &max_sidestep_mps, AboveUpTo(0, 2));
+  a.Visit("max_offset_m", &max_offset_m, AboveUpTo(0, 2));
+  a.Visit("return_time_s", &return_time_s, AboveUpTo(0, 60));
+}
+
 void GateConfig::Serialize(Archive& a) {
   a.Visit("name", &name);
   a.Visit("edges", &edges);
@@ -124,6 +132,7 @@ void CrowdConfig::Serialize(Archive& a) {
   a.Visit("jam_time_s", &jam_time_s, AboveUpTo(0, 3600));
   a.Visit("walking_speed", &walking_speed);
   a.Visit("groups", &groups);
+  a.Visit("personal_space", &personal_space);
   a.Visit("gates", &gates);
   a.Visit("stops", &stops);
   a.Visit("pedestrian_flows", &pedestrian_flows);

@@ -61,6 +61,36 @@ struct GroupConfig {
   void Serialize(Archive& a);
 };
 
+/// The room a body takes, which SUMO does not always leave: on a walking area
+/// its striping model lets persons on crossing paths walk through each other
+/// (measured on polyterrasse, seed 1, first 60 s: 11 pairs of persons came
+/// closer than 0.4 m between body centres, 4 closer than 0.2 m, for 0.4-1.1 s
+/// each). Crowd adds a sidestep (sim/personal_space.h) that keeps body centres
+/// min_distance_m apart: two persons heading for a closer pass each step aside,
+/// half the shortfall each, spread over the time left before it, and drift
+/// back onto SUMO's path once clear.
+///
+///   personal_space: {min_distance_m: 0.5, horizon_s: 1.5}
+struct PersonalSpaceConfig {
+  /// Closest distance between two body centres: the 0.44 m shoulder breadth of
+  /// a 1.70 m body (sim/body_shape.h) and a few centimetres of clearance.
+  /// 0 turns the sidestep off (SUMO's positions as they are). @pre in [0, 2]
+  double min_distance_m{0.5};
+  /// How far ahead a pass is foreseen, at both persons' current velocities: a
+  /// pedestrian starts to give way a second or two before meeting someone.
+  /// @pre in [0.1, 10]
+  double horizon_s{1.5};
+  /// Fastest sidestep, on top of walking. @pre in (0, 2]
+  double max_sidestep_mps{1.0};
+  /// Farthest from SUMO's position a sidestep takes a person: open areas keep
+  /// walls and obstacles out of walking areas, not an arm's length from them.
+  /// @pre in (0, 2]
+  double max_offset_m{0.6};
+  /// Time constant of the drift back onto SUMO's path. @pre in (0, 60]
+  double return_time_s{1.0};
+  void Serialize(Archive& a);
+};
+
 /// A named set of access edges through which persons enter or leave. Each
 /// generated person picks one edge of its origin gate and one of its
 /// destination gate, uniformly, never the same edge twice.
@@ -171,6 +201,7 @@ struct CrowdConfig {
   double jam_time_s{10.0};
   WalkingSpeedConfig walking_speed;
   GroupConfig groups;
+  PersonalSpaceConfig personal_space;
   std::vector<GateConfig> gates;
   std::vector<StopConfig> stops;
   std::vector<PedestrianFlowConfig> pedestrian_flows;

@@ -5,7 +5,7 @@
 # them, `footfall regress --update` rewrites this file: review its diff.
 tolerance: {mota: 0.01, id_switches: 0, idf1: 0.01}
 cases:
-  - {scenario: crossing, tracker: cui_laser, mota: 0.6818, id_switches: 3, idf1: 0.5639}
+  - {scenario: crossing, tracker: cui_laser, mota: 0.5992, id_switches: 1, idf1: 0.736}
   - {scenario: square, tracker: sdat, mota: 0.9063, id_switches: 0, idf1: 0.9508}
   - {scenario: occlusion, tracker: cui_laser, mota: 0.9238, id_switches: 0, idf1: 0.9608}
   - {scenario: occlusion, tracker: cui_fusion, mota: 0.9273, id_switches: 0, idf1: 0.9626}

@@ -325,6 +325,47 @@ persons:
   }
 }
 
+// Person pairs closer than `distance_m`, counted over every step of a run.
+int StepsCloserThan(const Tracks& tracks, double distance_m) {
+  std::map<double, std::vector<Eigen::Vector2d>> by_time;
+  for (const auto& [id, samples] : tracks) {
+    for (const auto& [t, a] : samples) by_time[t].push_back(a.p_W);
+  }
+  int count = 0;
+  for (const auto& [t, points] : by_time) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      for (std::size_t j = i + 1; j < points.size(); ++j) {
+        count += (points[i] - points[j]).norm() < distance_m;
+      }
+    }
+  }
+  return count;
+}
+
+TEST(CrowdTest, PersonalSpaceKeepsBodiesApartWhereSumoWalksThemThroughEachOther) {
+  const std::string flows = R"(
+pedestrian_flows:
+  - {from: west, to: east, rate_per_min: 20}
+  - {from: south, to: north, rate_per_min: 20}
+)";
+  // Pair-steps closer than 0.2 m and than 0.4 m, without and with the sidestep.
+  int close[2][2];
+  for (const double min_distance_m : {0.0, 0.5}) {
+    const CrowdConfig config = PlazaCrowd(
+        flows + "personal_space: {min_distance_m: " + std::to_string(min_distance_m) + "}\n");
+    Crowd crowd(config, 3, 120.0, WorkDir("personal_space"));
+    const Tracks tracks = RunCrowd(crowd, 120.0);
+    close[min_distance_m > 0][0] = StepsCloserThan(tracks, 0.2);
+    close[min_distance_m > 0][1] = StepsCloserThan(tracks, 0.4);
+  }
+  // SUMO walks persons through each other here (4 and 29 pair-steps, seed 3);
+  // the sidestep leaves none under 0.2 m and a few under 0.4 m, where SUMO
+  // stops a person dead in another's way (3).
+  EXPECT_GT(close[0][0], 0);
+  EXPECT_EQ(close[1][0], 0);
+  EXPECT_LE(5 * close[1][1], close[0][1]);
+}
+
 TEST(CrowdTest, VehiclesAreBoxesOfTheirTypeOnTheRoad) {
   const CrowdConfig config = PlazaCrowd(R"(
 vehicle_flows:
