@@ -1,5 +1,8 @@
 #include "trackers/sdat/association.h"
 
+#include <map>
+#include <string>
+
 #include <gtest/gtest.h>
 
 namespace footfall {
@@ -31,12 +34,39 @@ TEST(MergedEndpointTest, WeightsTheEndpointsByTheirInliers) {
   const Tracklet a = Piece(0, {0.0, 0.0}, {0.5, 0.0}, 300);
   const Tracklet b = Piece(1, {0.5, 0.4}, {1.0, 0.4}, 100);
   const Tracklet b_alike = Piece(1, {0.5, 0.4}, {1.0, 0.4}, 300);
-  const SdatConfig weighted;
+  SdatConfig weighted;
+  weighted.endpoint_merge = "inlier_weighted";
   SdatConfig midpoint;
   midpoint.endpoint_merge = "midpoint";
   EXPECT_TRUE(MergedEndpoint(a, b, weighted).isApprox(Eigen::Vector2d(0.5, 0.1)));
   EXPECT_TRUE(MergedEndpoint(a, b, midpoint).isApprox(Eigen::Vector2d(0.5, 0.2)));
   EXPECT_TRUE(MergedEndpoint(a, b_alike, weighted).isApprox(Eigen::Vector2d(0.5, 0.2)));
+}
+
+// "least_energy" tries points along x_b x_k and keeps the lowest change of
+// Eq. 6. Endpoints 0.8 m apart, a seen with 300 points and b with 100 (a
+// half-hidden person): the weighted point (0.2 m from x_b) gives -26, the
+// middle -17, and the best point lies between them.
+TEST(ConsecutiveLinkTest, LeastEnergyMergeFindsACheaperSharedPoint) {
+  const Tracklet a = Piece(0, {0.0, 0.0}, {0.5, 0.0}, 300);
+  const Tracklet b = Piece(1, {0.5, 0.8}, {1.0, 0.8}, 100);
+  std::map<std::string, Link> link;
+  for (const char* merge : {"inlier_weighted", "midpoint", "least_energy"}) {
+    SdatConfig config;
+    config.endpoint_merge = merge;
+    const std::vector<Link> links =
+        ConsecutiveLinkCandidates({&a}, {std::nullopt}, {&b}, SdatEnergy{config});
+    ASSERT_EQ(links.size(), 1u) << merge;
+    link[merge] = links[0];
+  }
+  EXPECT_TRUE(link["inlier_weighted"].merged_W.isApprox(Eigen::Vector2d(0.5, 0.2)));
+  EXPECT_TRUE(link["midpoint"].merged_W.isApprox(Eigen::Vector2d(0.5, 0.4)));
+  const Link& best = link["least_energy"];
+  EXPECT_LT(best.delta_energy, link["inlier_weighted"].delta_energy - 1.0);
+  EXPECT_LT(best.delta_energy, link["midpoint"].delta_energy - 1.0);
+  EXPECT_NEAR(best.merged_W.x(), 0.5, 1e-12);
+  EXPECT_GT(best.merged_W.y(), 0.2);
+  EXPECT_LT(best.merged_W.y(), 0.4);
 }
 
 // Two people whose paths cross at the window boundary 0.1 m apart: one going

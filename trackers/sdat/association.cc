@@ -30,23 +30,34 @@ std::vector<Link> ConsecutiveLinkCandidates(
     for (std::size_t k = 0; k < starting.size(); ++k) {
       const Tracklet& b = *starting[k];
       if ((a.end_W - b.begin_W).norm() > c.max_link_distance_m) continue;
-      const Eigen::Vector2d merged = MergedEndpoint(a, b, c);
-      if (!energy.SpeedAllowed(a.begin_W, merged, a.t_end_s - a.t_begin_s) ||
-          !energy.SpeedAllowed(merged, b.end_W, b.t_end_s - b.t_begin_s)) {
-        continue;
+      std::vector<Eigen::Vector2d> tried = {MergedEndpoint(a, b, c)};
+      if (c.endpoint_merge == "least_energy") {
+        for (int j = 0; j < kMergeSamples; ++j) {
+          const double f = static_cast<double>(j) / (kMergeSamples - 1);
+          tried.push_back((1.0 - f) * a.end_W + f * b.begin_W);
+        }
       }
-      double de = -c.lambda_traj;
-      de += energy.DataTerm(a.inliers, a.begin_W, merged, a.t_begin_s, a.t_end_s) - a_data;
-      de += energy.DataTerm(b.inliers, merged, b.end_W, b.t_begin_s, b.t_end_s) -
-            energy.DataTerm(b.inliers, b.begin_W, b.end_W, b.t_begin_s, b.t_end_s);
-      de += energy.SmoothnessTerm(a.begin_W, merged, b.end_W);
-      if (before[i]) {
-        de += energy.SmoothnessTerm(*before[i], a.begin_W, merged) -
-              energy.SmoothnessTerm(*before[i], a.begin_W, a.end_W);
+      const double b_data = energy.DataTerm(b.inliers, b.begin_W, b.end_W, b.t_begin_s, b.t_end_s);
+      std::optional<Link> best;
+      for (const Eigen::Vector2d& merged : tried) {
+        if (!energy.SpeedAllowed(a.begin_W, merged, a.t_end_s - a.t_begin_s) ||
+            !energy.SpeedAllowed(merged, b.end_W, b.t_end_s - b.t_begin_s)) {
+          continue;
+        }
+        double de = -c.lambda_traj;
+        de += energy.DataTerm(a.inliers, a.begin_W, merged, a.t_begin_s, a.t_end_s) - a_data;
+        de += energy.DataTerm(b.inliers, merged, b.end_W, b.t_begin_s, b.t_end_s) - b_data;
+        de += energy.SmoothnessTerm(a.begin_W, merged, b.end_W);
+        if (before[i]) {
+          de += energy.SmoothnessTerm(*before[i], a.begin_W, merged) -
+                energy.SmoothnessTerm(*before[i], a.begin_W, a.end_W);
+        }
+        if (de < 0.0 && (!best || de < best->delta_energy)) {
+          best = Link{.from = static_cast<int>(i), .to = static_cast<int>(k),
+                      .delta_energy = de, .merged_W = merged};
+        }
       }
-      if (de < 0.0) {
-        links.push_back({.from = static_cast<int>(i), .to = static_cast<int>(k), .delta_energy = de});
-      }
+      if (best) links.push_back(*best);
     }
   }
   return links;
@@ -153,7 +164,8 @@ std::vector<Link> SelectLinks(const std::vector<Link>& candidates,
   for (const Link& link : candidates) {
     const double gain = link.delta_energy + std::max(0.0, from_energy.at(link.from));
     if (gain < 0.0) {
-      gaining.push_back({.from = link.from, .to = link.to, .delta_energy = gain});
+      gaining.push_back(link);
+      gaining.back().delta_energy = gain;
       own[{link.from, link.to}] = link.delta_energy;
     }
   }

@@ -14,20 +14,25 @@ struct Link {
   int from{0};
   int to{0};
   double delta_energy{0.0};
+  /// Consecutive links: the control point x_bk where both tracklets meet.
+  Eigen::Vector2d merged_W{0.0, 0.0};
 };
 
 /// The control point where tracklet a (window c) and its continuation b
-/// (window c+1) meet: a.end_W and b.begin_W weighted by their inlier counts,
-/// or their middle (config.endpoint_merge; docs/sdat.md says why).
-/// @pre a.num_inliers + b.num_inliers > 0 for "inlier_weighted".
+/// (window c+1) meet: a.end_W and b.begin_W weighted by their inlier counts
+/// ("inlier_weighted", and the first guess of "least_energy"), or their middle
+/// ("midpoint"; config.endpoint_merge, docs/sdat.md says why).
+/// @pre a.num_inliers + b.num_inliers > 0 unless "midpoint".
 Eigen::Vector2d MergedEndpoint(const Tracklet& a, const Tracklet& b, const SdatConfig& config);
 
 /// Tracklet association between consecutive windows (Xiao et al. 2016, Sec.
 /// 3.3.2). For every tracklet a of window c (`ending`) and k of window c+1
 /// (`starting`) whose endpoints x_b = a.end_W and x_k = k.begin_W lie within
 /// max_link_distance_m, the endpoints are merged at x_bk (MergedEndpoint;
-/// the paper's (x_b + x_k) / 2 with endpoint_merge "midpoint") and the change
-/// of Eq. 6 is computed: the data terms of both tracklets' own
+/// the paper's (x_b + x_k) / 2 with endpoint_merge "midpoint"; with
+/// "least_energy" the point of the segment x_b x_k, of kMergeSamples evenly
+/// spaced and the inlier-weighted one, that gives the lowest change) and the
+/// change of Eq. 6 is computed: the data terms of both tracklets' own
 /// inliers against the moved segments, minus lambda_traj (one trajectory
 /// fewer), plus the smoothness term at x_bk and its change at a's start (when
 /// a's trajectory has a control point before it, `before[i]`). Only links
@@ -81,5 +86,7 @@ std::vector<Link> SelectLinks(const std::vector<Link>& candidates,
                               const std::vector<double>& from_energy);
 
 inline constexpr double kWeightPerEnergy = 100.0;
+/// Points tried along x_b x_k by endpoint_merge "least_energy", ends included.
+inline constexpr int kMergeSamples = 9;
 
 }  // namespace footfall

@@ -32,7 +32,7 @@ void SdatConfig::Serialize(Archive& a) {
   a.Visit("ransac_samples", &ransac_samples, AtLeast(1));
   a.Visit("ransac_max_tracklets", &ransac_max_tracklets, AtLeast(1));
   a.Visit("refine_iterations", &refine_iterations, AtLeast(0));
-  a.VisitChoice("endpoint_merge", &endpoint_merge, {"inlier_weighted", "midpoint"});
+  a.VisitChoice("endpoint_merge", &endpoint_merge, {"inlier_weighted", "midpoint", "least_energy"});
   a.Visit("max_link_distance_m", &max_link_distance_m, Positive());
   a.Visit("max_gap_windows", &max_gap_windows, AtLeast(0));
   a.Visit("gap_data_term", &gap_data_term);

@@ -137,16 +137,21 @@ struct SdatConfig {
   /// points). @pre >= 0
   int refine_iterations{3};
   /// Where the endpoints x_b and x_k of two linked tracklets meet (Sec. 3.3.2):
-  /// "inlier_weighted" (default, our choice) at (n_b x_b + n_k x_k) / (n_b +
-  /// n_k), n the tracklets' inlier counts, or "midpoint", the paper's
-  /// (x_b + x_k) / 2. The end of a least-squares line through n points has a
-  /// variance in 1/n, so the weighted mean is the better estimate of the
-  /// shared control point, and the middle when both tracklets are alike; it
-  /// moves the well-seen tracklet less, so a link between a person seen in
-  /// full and the same person half hidden costs less data energy. Measured on
-  /// polyterrasse: 14 identity switches a minute with the midpoint, 12
-  /// weighted (seed 2: 19 and 15).
-  std::string endpoint_merge{"inlier_weighted"};
+  /// "least_energy" (default, our choice), "inlier_weighted" or "midpoint",
+  /// the paper's (x_b + x_k) / 2. "inlier_weighted" is (n_b x_b + n_k x_k) /
+  /// (n_b + n_k), n the tracklets' inlier counts: the end of a least-squares
+  /// line through n points has a variance in 1/n, so the weighted mean is the
+  /// better estimate of the shared control point (first round, polyterrasse's
+  /// first minute: 14 identity switches with the midpoint, 12 weighted; seed 2:
+  /// 19 and 15). "least_energy" tries that point and kMergeSamples points
+  /// evenly along x_b x_k and keeps the one of lowest dE (association.h): the
+  /// paper fixes x_bk before weighing the link, where Eq. 6 asks for the
+  /// lowest energy. Where a tracklet's end is off by a few decimetres (a turn,
+  /// a neighbour's points) the fixed points kink the trajectory more than a
+  /// link saves. Measured on polyterrasse's whole 300 s: 74 -> 62 switches,
+  /// 56 -> 47 fragmentations against "inlier_weighted" (seed 2: 141 -> 102,
+  /// 109 -> 85), MOTA +0.1 % on both.
+  std::string endpoint_merge{"least_energy"};
   /// Tracklets of consecutive windows are connection candidates when their
   /// endpoints are this close (Sec. 3.3.2: "far-away endpoints can be
   /// pre-filtered"; chosen 1 m). @pre > 0

@@ -179,7 +179,7 @@ void SdatTracker::Associate(int c, std::vector<Tracklet> found,
                ConsecutiveLinkCandidates(ending, before, starting, energy_), ending_energy)) {
         Tracklet& a = tracklets_[current[link.from]];
         Tracklet& b = tracklets_[previous_[link.to]];
-        const Eigen::Vector2d merged = MergedEndpoint(a, b, config_);
+        const Eigen::Vector2d merged = link.merged_W;
         a.end_W = merged;
         b.begin_W = merged;
         const int x_key = trajectory_of_.at(current[link.from]);
