@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/output_dir.h"
@@ -76,23 +77,10 @@ int RunTrackSdat(const TrackSdatOptions& o) {
   const VelodyneCalibration calibration = o.calibration.empty()
                                               ? VelodyneCalibration::Hdl32e()
                                               : ReadVelodyneCalibration(o.calibration);
-  std::vector<LaserSweep> sweeps = ReadVelodynePcap(
-      o.pcap, calibration, {.labels_file = o.labels, .sensor_id = 0, .X_WS = ParsePose(o.pose)});
-  if (sweeps.empty()) throw InputError(o.pcap + ": the capture holds no Velodyne data packets");
-  // The tracks format counts frames from t = 0: shift Unix time to the
-  // capture's first whole second (an offset exact in double).
-  const double origin_s = std::floor(sweeps.front().t_start_s);
-  for (LaserSweep& s : sweeps) {
-    s.t_start_s -= origin_s;
-    s.t_end_s -= origin_s;
-    for (LaserReturn& r : s.returns) r.t_s -= origin_s;
-  }
-
   OutputDir out(o.out);
   std::ofstream moving(out.staging() / "moving_points.csv");
   moving << "t_s,x_m,y_m,z_m,laser\n" << std::fixed;
-  std::vector<LabelledSweep> labelled;  // kept only with --labels, for scoring
-  const auto start = std::chrono::steady_clock::now();
+  std::vector<PointLabel> point_labels;  // only with --labels, for scoring
   SdatTracker tracker(config, o.seed, [&](const LabelledSweep& l) {
     for (std::size_t i = 0; i < l.sweep.returns.size(); ++i) {
       if (!l.moving[i]) continue;
@@ -100,16 +88,39 @@ int RunTrackSdat(const TrackSdatOptions& o) {
       moving << std::setprecision(6) << r.t_s << ',' << std::setprecision(4) << r.p_W.x() << ','
              << r.p_W.y() << ',' << r.p_W.z() << ',' << r.beam << '\n';
     }
-    if (!o.labels.empty()) labelled.push_back(l);
+    if (!o.labels.empty()) AppendPointLabels(l, &point_labels);
   });
-  for (const LaserSweep& s : sweeps) tracker.AddSweep(s);
+  // Sweeps go to the tracker as the reader completes them: a capture is far
+  // larger in memory than on disk (8 GB of returns a minute of HDL-64E), and
+  // the tracker keeps only the sweeps its windows still need. wall_s counts
+  // the tracker alone, not the reading.
+  std::optional<double> origin_s;
+  double first_s = 0.0, duration_s = 0.0, wall_s = 0.0;
+  ReadVelodynePcap(o.pcap, calibration,
+                   {.labels_file = o.labels, .sensor_id = 0, .X_WS = ParsePose(o.pose)},
+                   [&](LaserSweep&& s) {
+                     // The tracks format counts frames from t = 0: shift Unix
+                     // time to the capture's first whole second (an offset
+                     // exact in double).
+                     const bool first = !origin_s;
+                     if (first) origin_s = std::floor(s.t_start_s);
+                     s.t_start_s -= *origin_s;
+                     s.t_end_s -= *origin_s;
+                     for (LaserReturn& r : s.returns) r.t_s -= *origin_s;
+                     if (first) first_s = s.t_start_s;
+                     duration_s = s.t_end_s;
+                     const auto start = std::chrono::steady_clock::now();
+                     tracker.AddSweep(s);
+                     wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                             start).count();
+                   });
+  if (!origin_s) throw InputError(o.pcap + ": the capture holds no Velodyne data packets");
+  const auto start = std::chrono::steady_clock::now();
   const std::vector<Track> tracks = tracker.Finish();
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   moving.close();
   if (!moving) throw InputError(o.out + ": cannot write moving_points.csv");
 
-  const double duration_s = sweeps.back().t_end_s;
   {
     std::ostringstream csv;
     WriteTracksCsv(csv, tracks, o.rate_hz, duration_s);
@@ -121,7 +132,6 @@ int RunTrackSdat(const TrackSdatOptions& o) {
   }
   std::optional<PointLabelResult> points;
   if (!o.labels.empty()) {
-    const std::vector<PointLabel> point_labels = ToPointLabels(labelled);
     std::ostringstream csv;
     csv << "moving_true,moving_predicted\n";
     for (const PointLabel& p : point_labels) {
@@ -132,7 +142,7 @@ int RunTrackSdat(const TrackSdatOptions& o) {
   }
   const SdatStats& st = tracker.stats();
   std::ostringstream run;
-  run << std::setprecision(15) << "capture_origin_unix_s: " << origin_s << "\n"
+  run << std::setprecision(15) << "capture_origin_unix_s: " << *origin_s << "\n"
       << std::setprecision(6) << "duration_s: " << duration_s << "\nsweeps: " << st.sweeps
       << "\nreturns: " << st.returns << "\nmoving_points: " << st.moving_points
       << "\nwindows: " << st.windows << "\ntracklets: " << st.tracklets
@@ -144,7 +154,7 @@ int RunTrackSdat(const TrackSdatOptions& o) {
   out.Commit();
 
   std::cout << "track sdat: " << st.sweeps << " sweeps (" << st.returns << " returns) over "
-            << duration_s - sweeps.front().t_start_s << " s; " << config.detector << ": "
+            << duration_s - first_s << " s; " << config.detector << ": "
             << st.moving_points << " moving points; " << st.windows << " windows, "
             << st.tracklets << " tracklets, " << tracks.size() << " tracks in " << wall_s
             << " s -> " << o.out << "\n";
