@@ -162,7 +162,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   summary.outputs = lasers.files();
   for (const SensorSpec& spec : scenario.sensors) {
     if (spec.type != "camera") continue;
-    summary.outputs.push_back("camera_" + spec.name + ".mp4");
+    summary.outputs.push_back(CameraVideoFile(spec.name, spec.camera));
     if (spec.camera.write_ground_truth_images) {
       summary.outputs.push_back("camera_" + spec.name + "_gt/");
     }

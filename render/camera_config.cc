@@ -67,6 +67,8 @@ void CameraConfig::Serialize(Archive& a) {
   a.Visit("ellipse_height_m", &ellipse_height_m, Positive());
   a.Visit("ellipse_width_m", &ellipse_width_m, Positive());
   a.Visit("write_ground_truth_images", &write_ground_truth_images);
+  a.VisitChoice("video_codec", &video_codec, {"h264", "ffv1"});
+  a.Visit("video_ellipses", &video_ellipses);
   a.Require(motion_blur_subframes == 1 || exposure_s > 0.0,
             "motion_blur_subframes > 1 needs exposure_s > 0");
 }

@@ -103,6 +103,21 @@ struct CameraConfig {
   /// at 15 fps, some 20 times the video.
   bool write_ground_truth_images{false};
 
+  /// How the camera's video (CameraRecorder) is encoded: "h264" writes
+  /// camera_NAME.mp4 (H.264, else MPEG-4 part 2), small but lossy at a bitrate
+  /// OpenCV chooses and no key can raise (opencv/opencv#8961): on
+  /// exhibition_hall 0.95 MB a minute, too coarse for the 4096-bin appearance
+  /// models of Cui et al. (docs/cui.md). "ffv1" writes camera_NAME.avi (FFV1,
+  /// lossless: every frame reads back bit-identical), for trackers that read
+  /// the recording (`footfall track cui --video`): on exhibition_hall 9.2 MB a
+  /// minute (docs/camera.md). @pre "h264" or "ffv1"
+  std::string video_codec{"h264"};
+  /// Draw each person's ground-truth body ellipse into the video, in the
+  /// person's colour. Off, the video holds the rendered images exactly as the
+  /// trackers of `footfall run` see them (a tracker reading the video would
+  /// otherwise see the ellipses too).
+  bool video_ellipses{true};
+
   void Serialize(Archive& a);
 };
 

@@ -28,14 +28,20 @@ struct CameraRecorder::Impl {
        const std::string& name, std::uint64_t seed, const std::filesystem::path& out_dir)
       : renderer(scene, config, calibration, name, seed),
         csv(out_dir / ("camera_" + name + ".csv")),
-        video(out_dir / ("camera_" + name + ".mp4"), config.fps, calibration.intrinsics.width_px,
-              calibration.intrinsics.height_px),
+        video(
+            out_dir / CameraVideoFile(name, config), config.fps, calibration.intrinsics.width_px,
+            calibration.intrinsics.height_px,
+            config.video_codec == "ffv1" ? overlay::VideoCodec::kFfv1 : overlay::VideoCodec::kH264),
         yaml_path(out_dir / ("camera_" + name + ".yaml")) {
     if (config.write_ground_truth_images) {
       images = std::make_unique<GroundTruthImageWriter>(out_dir, name);
     }
   }
 };
+
+std::string CameraVideoFile(const std::string& name, const CameraConfig& config) {
+  return "camera_" + name + (config.video_codec == "ffv1" ? ".avi" : ".mp4");
+}
 
 namespace {
 CameraCalibration WithPose(CameraCalibration c, const Eigen::Isometry3d& X_WC) {
@@ -83,7 +89,9 @@ void CameraRecorder::Frame(const World& world, double t_s) {
       const BodyEllipse& e = *p.ellipse;
       out << number(e.x_px) << ',' << number(e.y_px) << ',' << number(e.w_px) << ','
           << number(e.h_px) << ',' << number(e.theta_deg) << '\n';
-      overlay::DrawEllipse(&bgr, e, overlay::IdColour(p.id), 2);
+      if (s.renderer.config().video_ellipses) {
+        overlay::DrawEllipse(&bgr, e, overlay::IdColour(p.id), 2);
+      }
     } else {
       out << ",,,,\n";
     }

@@ -16,8 +16,10 @@ namespace footfall {
 
 /// What `footfall run` does with one camera (docs/formats.md, "Camera
 /// outputs"): renders each frame, writes
-///   - `camera_NAME.mp4`: the camera's images with the ground-truth body
-///     ellipses drawn in each person's colour;
+///   - `camera_NAME.mp4` (or with video_codec "ffv1" the lossless
+///     `camera_NAME.avi`, CameraVideoFile): the camera's images, with the
+///     ground-truth body ellipses drawn in each person's colour unless
+///     video_ellipses is off;
 ///   - `camera_NAME.csv`: per frame, one row per person present: visible
 ///     pixels, their bounding box and the body ellipse;
 ///   - `camera_NAME.yaml`: the calibration (OpenCV FileStorage, with pose);
@@ -72,6 +74,10 @@ class CameraRecorder {
   std::unique_ptr<Impl> impl_;
   std::int64_t frames_{0};
 };
+
+/// The name of camera `name`'s video as CameraRecorder writes it for
+/// `config`: camera_NAME.mp4, or camera_NAME.avi with video_codec "ffv1".
+std::string CameraVideoFile(const std::string& name, const CameraConfig& config);
 
 /// The CSV header of camera_NAME.csv (documented in docs/formats.md).
 extern const char* const kCameraCsvHeader;

@@ -45,24 +45,27 @@ struct AtomicVideo::Writer {
   cv::VideoWriter video;
 };
 
-AtomicVideo::AtomicVideo(std::filesystem::path target, double fps, int width_px, int height_px)
+AtomicVideo::AtomicVideo(std::filesystem::path target, double fps, int width_px, int height_px,
+                         VideoCodec codec)
     : target_(std::move(target)) {
-  // The container follows the extension, so the temporary name keeps ".mp4".
-  temporary_ = target_.parent_path() /
-               ("." + target_.stem().string() + ".tmp-" + std::to_string(::getpid()) + ".mp4");
+  // The container follows the extension, so the temporary name keeps it.
+  temporary_ = target_.parent_path() / ("." + target_.stem().string() + ".tmp-" +
+                                        std::to_string(::getpid()) + target_.extension().string());
   writer_ = std::make_unique<Writer>();
   const cv::Size size(width_px, height_px);
-  for (const char* codec : {"avc1", "mp4v"}) {
-    const int fourcc = cv::VideoWriter::fourcc(codec[0], codec[1], codec[2], codec[3]);
+  const std::vector<const char*> codecs =
+      codec == VideoCodec::kFfv1 ? std::vector{"FFV1"} : std::vector{"avc1", "mp4v"};
+  for (const char* name : codecs) {
+    const int fourcc = cv::VideoWriter::fourcc(name[0], name[1], name[2], name[3]);
     if (writer_->video.open(temporary_.string(), cv::CAP_FFMPEG, fourcc, fps, size)) {
-      codec_ = codec;
+      codec_ = name;
       break;
     }
   }
   if (codec_.empty()) {
-    throw InputError(target_.string() +
-                     ": cannot open an MP4 video writer (neither avc1 nor "
-                     "mp4v); expected OpenCV with its FFmpeg backend");
+    throw InputError(target_.string() + ": cannot open a video writer (" +
+                     (codec == VideoCodec::kFfv1 ? "FFV1" : "neither avc1 nor mp4v") +
+                     "); expected OpenCV with its FFmpeg backend");
   }
 }
 

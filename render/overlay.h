@@ -23,14 +23,28 @@ cv::Mat ToBgr(const CameraImage& image);
 /// Draws Cui's body ellipse (the convention of BodyEllipse is cv::ellipse's).
 void DrawEllipse(cv::Mat* bgr, const BodyEllipse& e, const cv::Scalar& colour, int thickness);
 
-/// Writes an MP4 video frame by frame into a temporary file beside `target`,
+/// How AtomicVideo encodes.
+enum class VideoCodec {
+  /// H.264 (fourcc avc1) when OpenCV's FFmpeg backend has an encoder for it,
+  /// else MPEG-4 part 2 (mp4v), for an .mp4 target: small and lossy, at the
+  /// bitrate OpenCV's FFmpeg writer chooses (it offers no control of it,
+  /// opencv/opencv#8961).
+  kH264,
+  /// FFV1 (fourcc FFV1, BGRA), for an .avi target: lossless, every frame reads
+  /// back bit-identical through cv::VideoCapture. AVI rather than Matroska:
+  /// FFmpeg's Matroska muxer writes a random segment id, so two equal runs
+  /// would not give byte-identical files.
+  kFfv1,
+};
+
+/// Writes a video frame by frame into a temporary file beside `target`,
 /// renamed to `target` on Commit(); destroyed without Commit it removes the
-/// temporary file (as base/atomic_file.h does for text). Encodes H.264
-/// (fourcc avc1) when OpenCV's FFmpeg backend has an encoder for it, else
-/// MPEG-4 part 2 (mp4v).
+/// temporary file (as base/atomic_file.h does for text). The container
+/// follows `target`'s extension (.mp4 for kH264, .avi for kFfv1).
 class AtomicVideo {
  public:
-  AtomicVideo(std::filesystem::path target, double fps, int width_px, int height_px);
+  AtomicVideo(std::filesystem::path target, double fps, int width_px, int height_px,
+              VideoCodec codec = VideoCodec::kH264);
   ~AtomicVideo();
   AtomicVideo(const AtomicVideo&) = delete;
   AtomicVideo& operator=(const AtomicVideo&) = delete;

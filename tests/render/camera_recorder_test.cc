@@ -10,6 +10,7 @@
 
 #include "base/input_error.h"
 #include "sensors/io/camera_calibration_io.h"
+#include "sensors/io/video_reader.h"
 #include "tests/render/render_test_util.h"
 
 namespace footfall {
@@ -26,23 +27,37 @@ std::string Read(const std::filesystem::path& p) {
   return s.str();
 }
 
-// Records `frames` frames from t = 10 s on (frame k at k / fps is the
-// recorder's own clock, so the world starts 10 s early by advancing first).
-void Record(const std::filesystem::path& dir, int frames) {
-  World world(RenderPlaza(30), 3, 40.0, dir);
+// The recorded camera: the defaults with a little sensor noise, so that
+// every pixel of a lossless video matters; `codec` and `ellipses` as
+// CameraConfig's video_codec and video_ellipses.
+CameraConfig NoisyCamera(const std::string& codec = "h264", bool ellipses = true) {
   CameraConfig config;
   config.noise_sigma = 2.0;
+  config.video_codec = codec;
+  config.video_ellipses = ellipses;
+  return config;
+}
+
+// Records `frames` frames from t = 10 s on (frame k at k / fps is the
+// recorder's own clock, so the world starts 10 s early by advancing first);
+// returns the rendered images.
+std::vector<CameraImage> Record(const std::filesystem::path& dir, int frames,
+                                const CameraConfig& config = NoisyCamera()) {
+  World world(RenderPlaza(30), 3, 40.0, dir);
   const Eigen::Isometry3d X_WC = PlazaCameraPose() * CameraFromSensorFrame();
   CameraRecorder camera(SceneConfig{}, config, X_WC, "cam0", 3, dir);
+  std::vector<CameraImage> images;
   for (std::int64_t k = 0; k < frames; ++k) {
     const double t_s = camera.FrameTime(k);
     world.AdvanceTo(t_s);
     camera.Frame(world, t_s);
+    images.push_back(camera.latest().image);
     for (const PersonInImage& p : camera.latest().persons) {
       EXPECT_EQ(camera.Pixels(p.id), p.pixels);
     }
   }
   camera.Finish();
+  return images;
 }
 
 TEST(CameraRecorderTest, WritesVideoCsvAndCalibration) {
@@ -90,6 +105,43 @@ TEST(CameraRecorderTest, SameRunGivesByteIdenticalFiles) {
   for (const char* file : {"camera_cam0.mp4", "camera_cam0.csv", "camera_cam0.yaml"}) {
     EXPECT_EQ(Read(a / file), Read(b / file)) << file;
   }
+  // FFV1 in AVI too (Matroska would write a random segment id).
+  const auto c = RenderTestDir("same_c"), d = RenderTestDir("same_d");
+  Record(c, 5, NoisyCamera("ffv1"));
+  Record(d, 5, NoisyCamera("ffv1"));
+  EXPECT_EQ(Read(c / "camera_cam0.avi"), Read(d / "camera_cam0.avi"));
+}
+
+TEST(CameraRecorderTest, Ffv1VideoReadsBackBitIdentical) {
+  const auto dir = RenderTestDir("ffv1");
+  const std::vector<CameraImage> rendered = Record(dir, 15, NoisyCamera("ffv1", false));
+  EXPECT_EQ(CameraVideoFile("cam0", NoisyCamera("ffv1")), "camera_cam0.avi");
+  EXPECT_FALSE(std::filesystem::exists(dir / "camera_cam0.mp4"));
+  // What `footfall track cui --video` reads: every frame exactly as the run's
+  // trackers saw it (FFV1 is lossless; noise_sigma makes every pixel matter).
+  VideoReader video(dir / "camera_cam0.avi", "cam0", {});
+  EXPECT_EQ(video.fps(), 15.0);
+  std::size_t k = 0;
+  for (std::optional<CameraImage> image = video.Next(); image; image = video.Next(), ++k) {
+    ASSERT_LT(k, rendered.size());
+    EXPECT_EQ(image->t_s, rendered[k].t_s);
+    EXPECT_TRUE(image->rgb == rendered[k].rgb) << "frame " << k;
+  }
+  EXPECT_EQ(k, rendered.size());
+}
+
+TEST(CameraRecorderTest, EllipsesAreDrawnByDefault) {
+  const auto dir = RenderTestDir("ellipses");
+  const std::vector<CameraImage> rendered = Record(dir, 30, NoisyCamera("ffv1"));
+  VideoReader video(dir / "camera_cam0.avi", "cam0", {});
+  int differing = 0;
+  std::size_t k = 0;
+  for (std::optional<CameraImage> image = video.Next(); image; image = video.Next(), ++k) {
+    ASSERT_LT(k, rendered.size());
+    differing += image->rgb != rendered[k].rgb;
+  }
+  // People walk into the plaza within the 2 s: their ellipses are in the video.
+  EXPECT_GT(differing, 0);
 }
 
 TEST(CameraRecorderTest, WithoutFinishNothingIsLeft) {
@@ -124,6 +176,8 @@ TEST(CameraConfigTest, ReadsAndRejectsKeys) {
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("fps")));
   EXPECT_THAT([] { ReadYamlText<CameraConfig>("motion_blur_subframes: 4\nexposure_s: 0\n"); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("exposure_s > 0")));
+  EXPECT_THAT([] { ReadYamlText<CameraConfig>("video_codec: vp9\n"); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("video_codec")));
   EXPECT_THAT([] { ReadYamlText<CameraConfig>("fov_deg: 90\n"); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("fov_deg")));
   // Written and read back unchanged (no empty calibration path is written).

@@ -42,6 +42,12 @@ TEST(CuiFusionConfigTest, RejectsBadValuesByName) {
               ThrowsMessage<InputError>(HasSubstr("vision_max_offset_m")));
   EXPECT_THAT([] { ReadYamlText<CuiFusionConfig>("laser_conflict_neighbour_m: -0.1\n"); },
               ThrowsMessage<InputError>(HasSubstr("laser_conflict_neighbour_m")));
+  EXPECT_THAT([] { ReadYamlText<CuiFusionConfig>("relink_min_score: 1\n"); },
+              ThrowsMessage<InputError>(HasSubstr("relink_min_score must lie strictly between")));
+  EXPECT_THAT([] { ReadYamlText<CuiFusionConfig>("relink_memory_s: -1\n"); },
+              ThrowsMessage<InputError>(HasSubstr("relink_memory_s")));
+  EXPECT_THAT([] { ReadYamlText<CuiFusionConfig>("relink_speed_mps: -0.5\n"); },
+              ThrowsMessage<InputError>(HasSubstr("relink_speed_mps")));
   EXPECT_THAT([] { ReadYamlText<CuiFusionConfig>("lambda: 10\n"); },
               ThrowsMessage<InputError>(HasSubstr("lambda")));
 }

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 #include <random>
+#include <vector>
 
 #include "base/input_error.h"
 
@@ -39,7 +41,12 @@ struct SceneRun {
   int relinks{0};
 };
 
-SceneRun RunScene(double change_s, const CuiFusionConfig& fusion_config = {}) {
+// With `hidden_until_s` after kGapFromS, the laser loses the walker until
+// then instead of kGapToS, and the camera does not show them either (behind
+// something that hides the whole body).
+SceneRun RunScene(double change_s, const CuiFusionConfig& fusion_config = {},
+                  std::optional<double> hidden_until_s = std::nullopt) {
+  const double gap_to_s = hidden_until_s.value_or(kGapToS);
   Scene scene;
   const Walker walker{.start_W = {-3.0, 3.0}, .velocity_W = {1.2, 0.0}, .step_s = 0.35};
   scene.walkers.push_back(walker);
@@ -49,7 +56,7 @@ SceneRun RunScene(double change_s, const CuiFusionConfig& fusion_config = {}) {
   std::vector<LaserScan> scans =
       CastAll(scene, {Scanner{.id = 0, .p_W = {0.0, -1.0}, .yaw_deg = 90.0}}, kDurationS, &rng);
   for (LaserScan& scan : scans) {
-    if (scan.t_end_s < kGapFromS || scan.t_end_s > kGapToS) continue;
+    if (scan.t_end_s < kGapFromS || scan.t_end_s > gap_to_s) continue;
     for (LaserReturn& r : scan.returns) {
       if (r.label.kind == HitKind::kPerson) r.has_return = false;
     }
@@ -68,7 +75,9 @@ SceneRun RunScene(double change_s, const CuiFusionConfig& fusion_config = {}) {
     PaintedPerson p{.ground_W = walker.Body(t_s)};
     if (t_s >= change_s)
       p = {.ground_W = walker.Body(t_s), .shirt = {30, 160, 40}, .trousers = {200, 200, 60}};
-    fusion.AddImage(PaintImage(camera, {p}, t_s, k));
+    const bool hidden = hidden_until_s && t_s >= kGapFromS && t_s <= *hidden_until_s;
+    fusion.AddImage(
+        PaintImage(camera, hidden ? std::vector<PaintedPerson>{} : std::vector{p}, t_s, k));
   }
   for (; next_scan < scans.size(); ++next_scan) {
     laser.AddScan(scans[next_scan]);
@@ -107,6 +116,24 @@ TEST(CuiFusionTrackerTest, AppearanceJoinsTheLaserFragmentsOfOnePerson) {
   }
 }
 
+// Both sensors lose the walker for 2.5 s: the object turns inactive and dies
+// after inactive_timeout_s (1.5 s), long before the laser finds the walker
+// again. Remembered for relink_memory_s, it is re-linked by appearance when the
+// second laser fragment starts; the paper's fusion (no memory) gives two tracks.
+TEST(CuiFusionTrackerTest, ADeadObjectIsRelinkedWithinTheMemory) {
+  constexpr double kHiddenUntilS = 5.5;
+  const SceneRun run = RunScene(/*change_s=*/1e9, CuiFusionConfig{}, kHiddenUntilS);
+  ASSERT_EQ(run.laser_only.size(), 2u);
+  ASSERT_EQ(run.fused.size(), 1u);
+  EXPECT_EQ(run.relinks, 1);
+  EXPECT_GT(run.fused.front().samples.back().t_s, kDurationS - 0.1);
+  CuiFusionConfig paper;
+  paper.relink_memory_s = 0;
+  const SceneRun without = RunScene(/*change_s=*/1e9, paper, kHiddenUntilS);
+  EXPECT_EQ(without.fused.size(), 2u);
+  EXPECT_EQ(without.relinks, 0);
+}
+
 // Mean-shift lands a few centimetres to decimetres off the predicted feet (its
 // depth error, CuiMeanShiftTest); with a neighbourhood smaller than that no
 // result is an observation, and nothing carries the object through the laser
@@ -136,6 +163,73 @@ TEST(CuiFusionTrackerTest, ADifferentlyDressedPersonIsNotJoined) {
   // the second laser fragment.
   EXPECT_LT(run.fused[0].samples.back().t_s, kGapFromS + 0.1);
   EXPECT_GT(run.fused[1].samples.front().t_s, kGapToS);
+}
+
+// Situation II's neighbour rule (laser_conflict_neighbour_m). The camera shows
+// walker A going east along y = 3 at 1.2 m/s; the laser sees A's feet so too
+// until kErrFromS, then 0.4 m/s faster (the laser errs, as on the feet of
+// someone else). Walker B, in other colours, walks at the laser's 1.6 m/s
+// 1.5 m north of where the laser puts A; one LD-A west of both looks east
+// (neither hides the other). Vision stays on A with P_M near 1, so the fused
+// position stays near the camera's A and the laser result runs ahead of it:
+// P_L < laser_conflict_confidence once it is more than 1.18 sigma (0.35 m)
+// ahead, about 1 s after kErrFromS. Returns how many laser trajectories were
+// unlinked for a conflict with `neighbour_m` as laser_conflict_neighbour_m.
+// (B runs 1.5 m beside A rather than closer: at 0.45 m its feet fall within
+// the laser's foot gate of A's and the laser no longer keeps two trajectories.)
+int ConflictsWithNeighbourRule(double neighbour_m) {
+  constexpr double kBesideM = 1.5;
+  constexpr double kErrFromS = 3.5;
+  const Walker seen{.start_W = {-3.0, 3.0}, .velocity_W = {1.2, 0.0}, .step_s = 0.35};
+  // Where the laser sees A from kErrFromS on: at seen's place then, faster.
+  const Walker erring{
+      .start_W = {-3.0 - 0.4 * kErrFromS, 3.0}, .velocity_W = {1.6, 0.0}, .step_s = 0.35};
+  Walker b = erring;
+  b.start_W.y() += kBesideM;
+  const Scanner scanner{.id = 0, .p_W = {-8.0, 3.0 + 0.5 * kBesideM}, .yaw_deg = 0.0};
+  std::vector<LaserScan> scans;
+  std::mt19937 rng(5);
+  for (const bool before : {true, false}) {
+    Scene scene;
+    scene.walkers = {before ? seen : erring, b};
+    scene.walls.push_back({{12, -5}, {12, 10}});
+    scene.noise_sigma_m = 0.01;
+    for (LaserScan& scan : CastAll(scene, {scanner}, kDurationS, &rng)) {
+      if ((scan.t_end_s < kErrFromS) == before) scans.push_back(std::move(scan));
+    }
+  }
+  const CameraCalibration camera = TestCamera();
+  CuiFusionConfig config;
+  config.laser_conflict_neighbour_m = neighbour_m;
+  CuiFusionTracker fusion(CuiLaserConfig{}, config, camera);
+  std::size_t next_scan = 0;
+  for (int k = 0; k / kFps <= kDurationS; ++k) {
+    const double t_s = k / kFps;
+    for (; next_scan < scans.size() && scans[next_scan].t_end_s <= t_s; ++next_scan) {
+      fusion.AddScan(scans[next_scan]);
+    }
+    fusion.AddImage(PaintImage(
+        camera,
+        {PaintedPerson{.ground_W = seen.Body(t_s)},
+         PaintedPerson{
+             .ground_W = b.Body(t_s), .shirt = {30, 160, 40}, .trousers = {200, 200, 60}}},
+        t_s, k));
+  }
+  for (; next_scan < scans.size(); ++next_scan) fusion.AddScan(scans[next_scan]);
+  const std::vector<Track> tracks = fusion.Finish();
+  EXPECT_GE(tracks.size(), 2u);
+  return fusion.conflicts();
+}
+
+TEST(CuiFusionTrackerTest, ALaserConflictUnlinksOnlyWithANeighbourWithinReach) {
+  // The default 0.5 m (and 1 m): B, 1.5 m away, is no neighbour; the laser
+  // trajectory stays with A's object although vision disagrees.
+  EXPECT_EQ(ConflictsWithNeighbourRule(0.5), 0);
+  EXPECT_EQ(ConflictsWithNeighbourRule(1.0), 0);
+  // 2 m reaches B: the conflict unlinks the laser trajectory ...
+  EXPECT_GE(ConflictsWithNeighbourRule(2.0), 1);
+  // ... as does 0, no neighbour needed (the paper's unconditional rule).
+  EXPECT_GE(ConflictsWithNeighbourRule(0.0), 1);
 }
 
 TEST(CuiFusionTrackerTest, RejectsImagesThatDoNotFitTheCalibration) {

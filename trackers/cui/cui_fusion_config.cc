@@ -13,6 +13,7 @@ void CuiFusionConfig::Serialize(Archive& a) {
   a.Visit("colour_bits", &colour_bits, Between(1, 4));
   a.Visit("matching_lambda", &matching_lambda, Positive());
   a.Visit("match_min_score", &match_min_score, Between(0, 1));
+  a.Visit("relink_min_score", &relink_min_score, Between(0, 1));
   a.Visit("mean_shift_max_iterations", &mean_shift_max_iterations, AtLeast(1));
   a.Visit("mean_shift_epsilon_px", &mean_shift_epsilon_px, Positive());
   a.Visit("vision_max_offset_m", &vision_max_offset_m, Positive());
@@ -25,9 +26,12 @@ void CuiFusionConfig::Serialize(Archive& a) {
   a.Visit("laser_conflict_neighbour_m", &laser_conflict_neighbour_m, NonNegative());
   a.Visit("relink_gate_m", &relink_gate_m, Positive());
   a.Visit("relink_max_offset_m", &relink_max_offset_m, Positive());
+  a.Visit("relink_memory_s", &relink_memory_s, NonNegative());
+  a.Visit("relink_speed_mps", &relink_speed_mps, NonNegative());
   // -ln P must be a finite, positive noise intensity, and thresholds of 0 or
   // 1 would accept or reject everything.
   for (const auto& [key, p] : {std::pair{"match_min_score", match_min_score},
+                               {"relink_min_score", relink_min_score},
                                {"prediction_confidence", prediction_confidence},
                                {"laser_confidence", laser_confidence},
                                {"accept_confidence", accept_confidence},

@@ -41,9 +41,18 @@ struct CuiFusionConfig {
   /// assign it with 10". @pre > 0
   double matching_lambda{10.0};
   /// Paper: a matching result is accepted when P_M exceeds a threshold; its
-  /// Situation II quotes "threshold 0.7". Used to re-link a new laser
-  /// trajectory to an object whose trajectory broke. @pre in (0, 1)
+  /// Situation II quotes "threshold 0.7": a visual result this confident may
+  /// overrule the laser (laser_conflict_confidence). @pre in (0, 1)
   double match_min_score{0.7};
+  /// The P_M at which a laser trajectory re-links to an object whose
+  /// trajectory broke (the paper's matching of a new trajectory with "objects
+  /// whose trajectories have broken", whose threshold it does not give).
+  /// Chosen: 0.4, measured on exhibition_hall's rendered frames (docs/cui.md):
+  /// a person's own model scores a median 0.59 where they stand (75 % of
+  /// frames at 0.4 or more, 28 % at 0.7), the best of the other persons'
+  /// models there a median 0.10 (6 % at 0.4 or more; of those within 2 m,
+  /// 8 %). @pre in (0, 1)
+  double relink_min_score{0.4};
   /// Mean-shift iterations (Comaniciu et al. 2003) stop after this many or
   /// when the ellipse centre moves less than mean_shift_epsilon_px. Chosen: 20
   /// and 0.5 px, Comaniciu's own figures (they report 4-5 iterations on
@@ -104,6 +113,21 @@ struct CuiFusionConfig {
   /// distance (on the ground) of the laser trajectory it is matched for.
   /// Chosen: 0.5 m; farther, mean-shift has slid onto someone else. @pre > 0
   double relink_max_offset_m{0.5};
+  /// Re-linking beyond death (footfall's, not the paper's: there a dead object
+  /// is gone). An object that dies with an appearance model stays matchable
+  /// for this long after its last accepted sample; a laser trajectory within
+  /// relink_gate_m + relink_speed_mps x (time since that sample) of it that
+  /// matches its model joins it, and its track goes on under its id. 0: the
+  /// paper's. Chosen: 8 s, measured on exhibition_hall (docs/cui.md): of the
+  /// laser's 40 ID switches in the first 200 s, 33 are a new trajectory a
+  /// median 1.7 s after the person's last one ended (18 of them 1.5 s or more,
+  /// when the object has died; over 600 s the median is 3.3 s). There, 4 s
+  /// re-links no more fragments than 0 s, 8 s three more (2 fewer switches,
+  /// 3 fewer fragmentations); 15 s the same as 8 s. @pre >= 0
+  double relink_memory_s{8.0};
+  /// ... the speed at which the gate of a dead object grows. Chosen: 1.0 m/s,
+  /// the hall's mean walking speed. @pre >= 0
+  double relink_speed_mps{1.0};
 
   void Serialize(Archive& a);
 };

@@ -54,8 +54,10 @@ void CuiFusionTracker::AddImage(CameraImage image) {
 std::vector<Track> CuiFusionTracker::Finish() {
   laser_.Finish();
   ProcessReadyImages(true);
-  for (Object& o : objects_) finished_.push_back(std::move(o.track));
-  objects_.clear();
+  for (std::vector<Object>* objects : {&objects_, &lost_}) {
+    for (Object& o : *objects) finished_.push_back(std::move(o.track));
+    objects->clear();
+  }
   std::erase_if(finished_, [](const Track& t) { return t.samples.empty(); });
   std::sort(finished_.begin(), finished_.end(),
             [](const Track& a, const Track& b) { return a.id < b.id; });
@@ -140,16 +142,29 @@ void CuiFusionTracker::Step(const CameraImage& image, const LaserFrame& laser) {
       o.inactive_since_s = t_s;
     }
   }
-  // The dead leave (ids stay in order of birth).
+  // The dead leave (ids stay in order of birth); with a model and a sample
+  // they may still be re-linked for relink_memory_s.
   std::vector<Object> alive;
   for (Object& o : objects_) {
-    if (!o.active && t_s - o.inactive_since_s > config_.inactive_timeout_s) {
-      finished_.push_back(std::move(o.track));
-    } else {
+    if (o.active || t_s - o.inactive_since_s <= config_.inactive_timeout_s) {
       alive.push_back(std::move(o));
+    } else if (config_.relink_memory_s > 0 && o.model && !o.track.samples.empty()) {
+      o.laser_id = 0;
+      lost_.push_back(std::move(o));
+    } else {
+      finished_.push_back(std::move(o.track));
     }
   }
   objects_ = std::move(alive);
+  std::vector<Object> remembered;
+  for (Object& o : lost_) {
+    if (t_s - o.track.samples.back().t_s > config_.relink_memory_s) {
+      finished_.push_back(std::move(o.track));
+    } else {
+      remembered.push_back(std::move(o));
+    }
+  }
+  lost_ = std::move(remembered);
 
   LinkLaserTrajectories(image, laser, t_s);
   last_step_s_ = t_s;
@@ -166,35 +181,61 @@ void CuiFusionTracker::LinkLaserTrajectories(const CameraImage& image, const Las
   const auto position_at_t = [&](const LaserTrajectoryState& s) -> Eigen::Vector2d {
     return s.p_W + s.v_W * (t_s - laser.t_s);
   };
-  // Every acceptable (trajectory, object) match, best first.
+  // Every acceptable (trajectory, object) match, best first; objects j <
+  // objects_.size() are live, the others lost_[j - objects_.size()].
   struct Match {
     double score;
     std::size_t trajectory, object;
   };
   std::vector<Match> matches;
+  const auto try_match = [&](std::size_t i, std::size_t j, const Object& o,
+                             const Eigen::Vector2d& p_W) {
+    const std::optional<MeanShiftResult> m = MeanShiftTrack(image, camera_, *o.model, p_W, config_);
+    if (!m || m->score < config_.relink_min_score) return;
+    if ((m->ground_W - p_W).norm() > config_.relink_max_offset_m) return;
+    matches.push_back({m->score, i, j});
+  };
   for (std::size_t i = 0; i < free.size(); ++i) {
     const Eigen::Vector2d p_W = position_at_t(*free[i]);
     for (std::size_t j = 0; j < objects_.size(); ++j) {
       const Object& o = objects_[j];
       if (o.laser_id != 0 || !o.model) continue;
       if ((o.filter.position_W() - p_W).norm() > config_.relink_gate_m) continue;
-      const std::optional<MeanShiftResult> m =
-          MeanShiftTrack(image, camera_, *o.model, p_W, config_);
-      if (!m || m->score < config_.match_min_score) continue;
-      if ((m->ground_W - p_W).norm() > config_.relink_max_offset_m) continue;
-      matches.push_back({m->score, i, j});
+      try_match(i, j, o, p_W);
+    }
+    for (std::size_t j = 0; j < lost_.size(); ++j) {
+      const TrackSample& last = lost_[j].track.samples.back();
+      const double gate_m = config_.relink_gate_m + config_.relink_speed_mps * (t_s - last.t_s);
+      if ((last.p_W - p_W).norm() > gate_m) continue;
+      try_match(i, objects_.size() + j, lost_[j], p_W);
     }
   }
   // Ties by trajectory, then object order: deterministic.
   std::stable_sort(matches.begin(), matches.end(),
                    [](const Match& a, const Match& b) { return a.score > b.score; });
-  std::vector<char> linked(free.size(), 0);
+  const std::size_t live_objects = objects_.size();
+  std::vector<char> linked(free.size(), 0), taken(live_objects + lost_.size(), 0);
   for (const Match& m : matches) {
-    Object& o = objects_[m.object];
-    if (linked[m.trajectory] || o.laser_id != 0) continue;
-    o.laser_id = free[m.trajectory]->id;
+    if (linked[m.trajectory] || taken[m.object]) continue;
     linked[m.trajectory] = 1;
+    taken[m.object] = 1;
     ++relinks_;
+    const LaserTrajectoryState& s = *free[m.trajectory];
+    if (m.object < live_objects) {
+      objects_[m.object].laser_id = s.id;
+      continue;
+    }
+    // A dead object revives at the trajectory, with its model and id.
+    Object o = std::move(lost_[m.object - live_objects]);
+    const Eigen::Vector2d p_W = position_at_t(s);
+    o.filter = FusionFilter(p_W, s.v_W * step_period_s_, config_);
+    o.laser_id = s.id;
+    o.active = true;
+    o.track.samples.push_back({.t_s = t_s, .p_W = p_W});
+    objects_.push_back(std::move(o));
+  }
+  for (std::size_t j = lost_.size(); j-- > 0;) {
+    if (taken[live_objects + j]) lost_.erase(lost_.begin() + static_cast<std::ptrdiff_t>(j));
   }
   // Laser trajectories that joined no one are new people (Fig. 1: "Link to an
   // existing object" or "Create a new object"), also those just unlinked for a

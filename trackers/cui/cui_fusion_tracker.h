@@ -50,12 +50,17 @@ namespace footfall {
 /// Then every laser trajectory that no object holds (new, or just unlinked)
 /// is matched by mean-shift, from its position, with the appearance models of
 /// the objects without a laser trajectory within relink_gate_m: the best
-/// match with P_M >= match_min_score that converges within
+/// match with P_M >= relink_min_score that converges within
 /// relink_max_offset_m of the trajectory joins that object. A laser trajectory
 /// that matches none starts a new object ("a new entered person"; also one
 /// just unlinked for a conflict, which vision has said is someone else), whose
 /// appearance model is the histogram of its body region then (or at the first
 /// step its region is usable).
+///
+/// Footfall's re-linking beyond the paper (off with relink_memory_s 0): a
+/// dead object with a model stays matchable for relink_memory_s, within a
+/// gate that grows at relink_speed_mps from its last sample, and a match
+/// revives it under its id.
 ///
 /// Objects outside the camera's view go on with the laser alone, objects
 /// without laser data with vision alone (the paper's Situation I).
@@ -121,6 +126,8 @@ class CuiFusionTracker {
   std::deque<LaserFrame> laser_frames_;
   std::deque<CameraImage> images_;
   std::vector<Object> objects_;
+  /// Dead objects with an appearance model, matchable for relink_memory_s.
+  std::vector<Object> lost_;
   std::vector<Track> finished_;
   int next_id_{1};
   std::optional<double> last_step_s_;
