@@ -60,7 +60,7 @@ void PersonalSpace::Apply(std::vector<AgentSample>& agents) {
          b < by_x.size() && walkers[by_x[b]].p_W.x() - first.p_W.x() < reach_m; ++b) {
       Walker& second = walkers[by_x[b]];
       if (first.agent->partner_id == second.agent->id) continue;
-      // The closest pass within the horizon, at today's velocities.
+      // The closest pass within the horizon, at their current velocities.
       const Eigen::Vector2d r_W = second.p_W - first.p_W;
       const Eigen::Vector2d w_W = second.v_W - first.v_W;
       const double w2 = w_W.squaredNorm();
