@@ -83,10 +83,7 @@ TEST(SdatScenarioTest, PointLevelDetectionOfBothMethods) {
     SdatConfig config;
     config.detector = detector;
     std::vector<PointLabel> labels;
-    SdatTracker tracker(config, 1, [&](const LabelledSweep& l) {
-      std::vector<PointLabel> more = ToPointLabels({l});
-      labels.insert(labels.end(), more.begin(), more.end());
-    });
+    SdatTracker tracker(config, 1, [&](const LabelledSweep& l) { AppendPointLabels(l, &labels); });
     for (const LaserSweep& s : sim.sweeps) tracker.AddSweep(s);
     tracker.Finish();
     const PointLabelResult r = ScorePointLabels(labels);

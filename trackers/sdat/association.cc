@@ -38,6 +38,8 @@ std::vector<Link> ConsecutiveLinkCandidates(
         }
       }
       const double b_data = energy.DataTerm(b.inliers, b.begin_W, b.end_W, b.t_begin_s, b.t_end_s);
+      const double smooth_before =
+          before[i] ? energy.SmoothnessTerm(*before[i], a.begin_W, a.end_W) : 0.0;
       std::optional<Link> best;
       for (const Eigen::Vector2d& merged : tried) {
         if (!energy.SpeedAllowed(a.begin_W, merged, a.t_end_s - a.t_begin_s) ||
@@ -48,10 +50,7 @@ std::vector<Link> ConsecutiveLinkCandidates(
         de += energy.DataTerm(a.inliers, a.begin_W, merged, a.t_begin_s, a.t_end_s) - a_data;
         de += energy.DataTerm(b.inliers, merged, b.end_W, b.t_begin_s, b.t_end_s) - b_data;
         de += energy.SmoothnessTerm(a.begin_W, merged, b.end_W);
-        if (before[i]) {
-          de += energy.SmoothnessTerm(*before[i], a.begin_W, merged) -
-                energy.SmoothnessTerm(*before[i], a.begin_W, a.end_W);
-        }
+        if (before[i]) de += energy.SmoothnessTerm(*before[i], a.begin_W, merged) - smooth_before;
         if (de < 0.0 && (!best || de < best->delta_energy)) {
           best = Link{.from = static_cast<int>(i), .to = static_cast<int>(k),
                       .delta_energy = de, .merged_W = merged};

@@ -7,11 +7,11 @@
 
 namespace footfall {
 
-/// The detector's labels as point-level scoring input (metrics/point_labels.h,
-/// the paper's Table 1): one PointLabel per return with has_return and a
-/// ground-truth label (kUnknown returns of a real capture are skipped), truth
-/// from IsMovingTruth; AppendPointLabels does one sweep, for callers that do
-/// not keep the sweeps. Header-only on purpose: the `trackers` library never
+/// The detector's labels of one sweep as point-level scoring input
+/// (metrics/point_labels.h, the paper's Table 1), appended to `labels`: one
+/// PointLabel per return with has_return and a ground-truth label (kUnknown
+/// returns of a real capture are skipped), truth from IsMovingTruth. Called
+/// from the tracker's observer, so no sweep is kept. Header-only on purpose: the `trackers` library never
 /// links metrics; only programs that already do (the track command, scenario
 /// tests) include this.
 inline void AppendPointLabels(const LabelledSweep& s, std::vector<PointLabel>* labels) {
@@ -20,12 +20,6 @@ inline void AppendPointLabels(const LabelledSweep& s, std::vector<PointLabel>* l
     if (!r.has_return || r.label.kind == HitKind::kUnknown) continue;
     labels->push_back({.moving_true = IsMovingTruth(r.label), .moving_predicted = s.moving[i]});
   }
-}
-
-inline std::vector<PointLabel> ToPointLabels(const std::vector<LabelledSweep>& sweeps) {
-  std::vector<PointLabel> labels;
-  for (const LabelledSweep& s : sweeps) AppendPointLabels(s, &labels);
-  return labels;
 }
 
 }  // namespace footfall
