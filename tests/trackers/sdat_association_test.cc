@@ -195,5 +195,83 @@ TEST(SelectLinksTest, ALinkFromATrajectoryThatWouldBeDroppedGainsLess) {
   EXPECT_TRUE(SelectLinks({{1, 0, -50.0}}, {-200.0, 60.0}).empty());
 }
 
+// A trajectory from tracklets in order: control points at their ends, the
+// first at the first's start (consecutive tracklets share their ends).
+SdatTrajectory Joined(const std::vector<const Tracklet*>& pieces) {
+  SdatTrajectory x{.t_s = {pieces[0]->t_begin_s},
+                   .p_W = {pieces[0]->begin_W},
+                   .tracklets = {},
+                   .first_window = pieces[0]->window,
+                   .last_window = pieces.back()->window,
+                   .energy = -100.0};
+  for (const Tracklet* t : pieces) {
+    x.t_s.push_back(t->t_end_s);
+    x.p_W.push_back(t->end_W);
+    x.tracklets.push_back(t->window);
+  }
+  return x;
+}
+
+// A walker at 1.2 m/s along y = 0 whose last tracklet (window 2) swerves off at
+// 2.6 m/s towards (2.2, 0.8), as when a neighbour's returns pull it; lost in
+// window 3, tracked again from window 4 on the line. The straight piece from
+// the swerved end kinks twice, 75 * (3.6 + 1.8) m/s = 402 of smoothness: no
+// gap link. Without its last tracklet the trajectory ends at (1.2, 0) at 1 s
+// and the piece to (2.4, 0) at 2 s runs straight on: -150 of lambda_traj, +60
+// of density over the 1 s gap, and dropping the tracklet gives up its dE (+100)
+// and the smoothness at its start (150 * 0.89 = -134); its inliers near the
+// straight piece count as the gap's. Off: nothing.
+TEST(SemiGlobalTest, DropsASwervingLastTrackletToBridgeAGap) {
+  const Tracklet t0 = Piece(0, {0.0, 0.0}, {0.6, 0.0});
+  const Tracklet t1 = Piece(1, {0.6, 0.0}, {1.2, 0.0});
+  const Tracklet swerve = Piece(2, {1.2, 0.0}, {2.2, 0.8});
+  const Tracklet y0 = Piece(4, {2.4, 0.0}, {3.0, 0.0});
+  const Tracklet y1 = Piece(5, {3.0, 0.0}, {3.6, 0.0});
+  const SdatTrajectory x = Joined({&t0, &t1, &swerve});
+  const SdatTrajectory y = Joined({&y0, &y1});
+  const std::vector<OpenTrajectory> ends = {{.trajectory = &x, .last = &swerve, .before_last = &t1}};
+  const std::vector<OpenTrajectory> starts = {{.trajectory = &y, .first = &y0}};
+  SdatConfig config;
+  const std::vector<Link> links = SemiGlobalCandidates(5, ends, starts, SdatEnergy{config}, {});
+  ASSERT_EQ(links.size(), 1u);
+  EXPECT_EQ(links[0].kind, LinkKind::kGapDroppingLast);
+  EXPECT_LT(links[0].delta_energy, -124.0);
+  EXPECT_GT(links[0].delta_energy, -150.0);
+  config.gap_drop_last_tracklet = false;
+  EXPECT_TRUE(SemiGlobalCandidates(5, ends, starts, SdatEnergy{config}, {}).empty());
+}
+
+// A walker at 1.2 m/s along y = 0 lost by the consecutive association at 1 s:
+// the new tracklet of window 2 starts where the old one ended, but RANSAC left
+// its far end at (2, 1) (2.6 m/s), and the smoothness at the junction
+// (150 * 1.02 = 153) outweighs lambda_traj: no link. One window later that end
+// is shared with window 3's tracklet at (1.8, 0), and the link to it costs
+// only the 2 cm step at the junction: kept. (Dropping window 1's tracklet and
+// bridging from 0.5 s is a candidate too, but gains far less.)
+TEST(SemiGlobalTest, RelinksAConsecutivePairOnceTheNewTrackletsEndIsShared) {
+  const Tracklet t0 = Piece(0, {0.0, 0.0}, {0.6, 0.0});
+  const Tracklet t1 = Piece(1, {0.6, 0.0}, {1.2, 0.0});
+  const Tracklet raw = Piece(2, {1.2, 0.02}, {2.0, 1.0});
+  SdatConfig config;
+  EXPECT_TRUE(
+      ConsecutiveLinkCandidates({&t1}, {Eigen::Vector2d(0.0, 0.0)}, {&raw}, SdatEnergy{config})
+          .empty());
+  Tracklet shared = raw;
+  shared.end_W = {1.8, 0.0};
+  const Tracklet next = Piece(3, {1.8, 0.0}, {2.4, 0.0});
+  const SdatTrajectory x = Joined({&t0, &t1});
+  const SdatTrajectory y = Joined({&shared, &next});
+  const std::vector<OpenTrajectory> ends = {{.trajectory = &x, .last = &t1, .before_last = &t0}};
+  const std::vector<OpenTrajectory> starts = {{.trajectory = &y, .first = &shared}};
+  const std::vector<Link> links = SemiGlobalCandidates(3, ends, starts, SdatEnergy{config}, {});
+  ASSERT_EQ(links.size(), 1u);
+  EXPECT_EQ(links[0].kind, LinkKind::kConsecutive);
+  EXPECT_LT(links[0].delta_energy, -140.0);
+  EXPECT_NEAR(links[0].merged_W.y(), 0.0, 0.02);
+  config.gap_relink_consecutive = false;
+  config.gap_drop_last_tracklet = false;
+  EXPECT_TRUE(SemiGlobalCandidates(3, ends, starts, SdatEnergy{config}, {}).empty());
+}
+
 }  // namespace
 }  // namespace footfall

@@ -20,7 +20,8 @@ Eigen::Vector2d MergedEndpoint(const Tracklet& a, const Tracklet& b, const SdatC
 std::vector<Link> ConsecutiveLinkCandidates(
     const std::vector<const Tracklet*>& ending,
     const std::vector<std::optional<Eigen::Vector2d>>& before,
-    const std::vector<const Tracklet*>& starting, const SdatEnergy& energy) {
+    const std::vector<const Tracklet*>& starting, const SdatEnergy& energy,
+    const std::vector<std::optional<Eigen::Vector2d>>& after) {
   const SdatConfig& c = energy.config();
   std::vector<Link> links;
   for (std::size_t i = 0; i < ending.size(); ++i) {
@@ -40,6 +41,8 @@ std::vector<Link> ConsecutiveLinkCandidates(
       const double b_data = energy.DataTerm(b.inliers, b.begin_W, b.end_W, b.t_begin_s, b.t_end_s);
       const double smooth_before =
           before[i] ? energy.SmoothnessTerm(*before[i], a.begin_W, a.end_W) : 0.0;
+      const std::optional<Eigen::Vector2d> next = after.empty() ? std::nullopt : after[k];
+      const double smooth_after = next ? energy.SmoothnessTerm(b.begin_W, b.end_W, *next) : 0.0;
       std::optional<Link> best;
       for (const Eigen::Vector2d& merged : tried) {
         if (!energy.SpeedAllowed(a.begin_W, merged, a.t_end_s - a.t_begin_s) ||
@@ -51,6 +54,7 @@ std::vector<Link> ConsecutiveLinkCandidates(
         de += energy.DataTerm(b.inliers, merged, b.end_W, b.t_begin_s, b.t_end_s) - b_data;
         de += energy.SmoothnessTerm(a.begin_W, merged, b.end_W);
         if (before[i]) de += energy.SmoothnessTerm(*before[i], a.begin_W, merged) - smooth_before;
+        if (next) de += energy.SmoothnessTerm(merged, b.end_W, *next) - smooth_after;
         if (de < 0.0 && (!best || de < best->delta_energy)) {
           best = Link{.from = static_cast<int>(i), .to = static_cast<int>(k),
                       .delta_energy = de, .merged_W = merged};
@@ -65,7 +69,8 @@ std::vector<Link> ConsecutiveLinkCandidates(
 std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& ends,
                                     const std::vector<const SdatTrajectory*>& starts,
                                     const SdatEnergy& energy,
-                                    const std::vector<SpaceTimePoint>& gap_points) {
+                                    const std::vector<SpaceTimePoint>& gap_points,
+                                    const std::vector<double>& end_costs) {
   const SdatConfig& c = energy.config();
   std::vector<Link> links;
   for (std::size_t i = 0; i < ends.size(); ++i) {
@@ -80,7 +85,8 @@ std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& en
       if (gap_s <= 0.0 || !energy.SpeedAllowed(x.p_W[n - 1], y.p_W[0], gap_s)) continue;
       const Eigen::Vector2d v_gap = (y.p_W[0] - x.p_W[n - 1]) / gap_s;
       const Eigen::Vector2d v_out = (y.p_W[1] - y.p_W[0]) / (y.t_s[1] - y.t_s[0]);
-      double de = -c.lambda_traj + energy.DensityTerm(gap_s) +
+      double de = (end_costs.empty() ? 0.0 : end_costs[i]) - c.lambda_traj +
+                  energy.DensityTerm(gap_s) +
                   c.lambda_rigid_per_m * c.window_s *
                       ((v_gap - v_in).norm() + (v_out - v_gap).norm());
       if (c.gap_data_term) {
@@ -111,11 +117,80 @@ std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& en
         }
       }
       if (de < 0.0) {
-        links.push_back({.from = static_cast<int>(i), .to = static_cast<int>(k), .delta_energy = de});
+        links.push_back({.from = static_cast<int>(i), .to = static_cast<int>(k), .delta_energy = de,
+                         .kind = LinkKind::kGap});
       }
     }
   }
   return links;
+}
+
+std::vector<Link> SemiGlobalCandidates(int c, const std::vector<OpenTrajectory>& ends,
+                                       const std::vector<OpenTrajectory>& starts,
+                                       const SdatEnergy& energy,
+                                       const std::vector<SpaceTimePoint>& gap_points) {
+  const SdatConfig& config = energy.config();
+  const auto gap_in_reach = [&](int last_window) {
+    return last_window <= c - 3 && last_window >= c - 2 - config.max_gap_windows;
+  };
+  std::vector<const SdatTrajectory*> start_trajectories;
+  std::vector<const Tracklet*> firsts;
+  std::vector<std::optional<Eigen::Vector2d>> after;
+  for (const OpenTrajectory& s : starts) {
+    start_trajectories.push_back(s.trajectory);
+    firsts.push_back(s.first);
+    const SdatTrajectory& y = *s.trajectory;
+    after.push_back(y.tracklets.size() >= 2 && y.p_W.size() >= 3 ? std::optional(y.p_W[2])
+                                                                 : std::nullopt);
+  }
+  std::map<std::pair<int, int>, Link> best;
+  const auto add = [&](std::size_t from, const std::vector<Link>& links, LinkKind kind) {
+    for (Link link : links) {
+      link.from = static_cast<int>(from);
+      link.kind = kind;
+      const auto [it, inserted] = best.emplace(std::pair(link.from, link.to), link);
+      if (!inserted && link.delta_energy < it->second.delta_energy) it->second = link;
+    }
+  };
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    const SdatTrajectory& x = *ends[i].trajectory;
+    const Tracklet& last = *ends[i].last;
+    const std::size_t n = x.t_s.size();
+    if (gap_in_reach(x.last_window)) {
+      add(i, GapLinkCandidates({&x}, start_trajectories, energy, gap_points), LinkKind::kGap);
+    }
+    if (config.gap_relink_consecutive && x.last_window == c - 2) {
+      const std::optional<Eigen::Vector2d> before =
+          n >= 3 ? std::optional(x.p_W[n - 3]) : std::nullopt;
+      add(i, ConsecutiveLinkCandidates({&last}, {before}, firsts, energy, after),
+          LinkKind::kConsecutive);
+    }
+    const Tracklet* before_last = ends[i].before_last;
+    if (config.gap_drop_last_tracklet && before_last != nullptr && n >= 3 &&
+        before_last->window + 1 == last.window && last.t_begin_s == x.t_s[n - 2] &&
+        gap_in_reach(before_last->window)) {
+      SdatTrajectory trimmed = x;
+      trimmed.t_s.pop_back();
+      trimmed.p_W.pop_back();
+      trimmed.tracklets.pop_back();
+      trimmed.last_window = before_last->window;
+      std::vector<SpaceTimePoint> freed = gap_points;
+      freed.insert(freed.end(), last.inliers.begin(), last.inliers.end());
+      add(i,
+          GapLinkCandidates({&trimmed}, start_trajectories, energy, freed,
+                            {DropLastTrackletCost(x, last, energy)}),
+          LinkKind::kGapDroppingLast);
+    }
+  }
+  std::vector<Link> links;
+  for (const auto& [pair, link] : best) links.push_back(link);
+  return links;
+}
+
+double DropLastTrackletCost(const SdatTrajectory& x, const Tracklet& last,
+                            const SdatEnergy& energy) {
+  const std::size_t n = x.t_s.size();
+  return -last.delta_energy - energy.SmoothnessTerm(x.p_W[n - 3], x.p_W[n - 2], x.p_W[n - 1]);
 }
 
 namespace {

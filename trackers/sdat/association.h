@@ -8,6 +8,13 @@
 
 namespace footfall {
 
+/// How a link joins what ends to what starts.
+enum class LinkKind {
+  kConsecutive,       ///< Tracklets of consecutive windows meet at merged_W.
+  kGap,               ///< A straight piece across the empty windows between them.
+  kGapDroppingLast,   ///< The same from `from` without its last tracklet.
+};
+
 /// A candidate connection of `from` (a tracklet or trajectory that ends) to
 /// `to` (one that starts later) and the energy change of Eq. 6 it brings.
 struct Link {
@@ -16,6 +23,7 @@ struct Link {
   double delta_energy{0.0};
   /// Consecutive links: the control point x_bk where both tracklets meet.
   Eigen::Vector2d merged_W{0.0, 0.0};
+  LinkKind kind{LinkKind::kConsecutive};
 };
 
 /// The control point where tracklet a (window c) and its continuation b
@@ -35,12 +43,15 @@ Eigen::Vector2d MergedEndpoint(const Tracklet& a, const Tracklet& b, const SdatC
 /// change of Eq. 6 is computed: the data terms of both tracklets' own
 /// inliers against the moved segments, minus lambda_traj (one trajectory
 /// fewer), plus the smoothness term at x_bk and its change at a's start (when
-/// a's trajectory has a control point before it, `before[i]`). Only links
-/// with dE < 0 and both moved segments within max_speed_mps are returned.
-std::vector<Link> ConsecutiveLinkCandidates(const std::vector<const Tracklet*>& ending,
-                                            const std::vector<std::optional<Eigen::Vector2d>>& before,
-                                            const std::vector<const Tracklet*>& starting,
-                                            const SdatEnergy& energy);
+/// a's trajectory has a control point before it, `before[i]`) and, when k's
+/// trajectory already goes on after it (`after[k]`, if given), at k's end.
+/// Only links with dE < 0 and both moved segments within max_speed_mps are
+/// returned.
+std::vector<Link> ConsecutiveLinkCandidates(
+    const std::vector<const Tracklet*>& ending,
+    const std::vector<std::optional<Eigen::Vector2d>>& before,
+    const std::vector<const Tracklet*>& starting, const SdatEnergy& energy,
+    const std::vector<std::optional<Eigen::Vector2d>>& after = {});
 
 /// The semi-global pass (Sec. 3.3.2): a trajectory that ended (`ends`) and one
 /// that started at least one empty window later (`starts`, gap up to
@@ -55,11 +66,52 @@ std::vector<Link> ConsecutiveLinkCandidates(const std::vector<const Tracklet*>& 
 /// the gap in time, against the straight piece: points within r_out of it
 /// lower dE, the others add nothing; each gap_data_bin_s of the gap (from its
 /// start) is credited at most its density term, lambda_track gap_data_bin_s.
+/// `end_costs`, if given, holds one more change of Eq. 6 per end that every
+/// link from it brings (a dropped last tracklet).
 /// @pre each trajectory has at least two control points.
 std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& ends,
                                     const std::vector<const SdatTrajectory*>& starts,
                                     const SdatEnergy& energy,
-                                    const std::vector<SpaceTimePoint>& gap_points = {});
+                                    const std::vector<SpaceTimePoint>& gap_points = {},
+                                    const std::vector<double>& end_costs = {});
+
+/// A trajectory as the semi-global pass sees it: an end (`last` its last
+/// tracklet, `before_last` the one before or null) or a start (`first`).
+/// Tracklets the pass may drop or relink must still hold their inliers.
+struct OpenTrajectory {
+  const SdatTrajectory* trajectory{nullptr};
+  const Tracklet* last{nullptr};
+  const Tracklet* before_last{nullptr};
+  const Tracklet* first{nullptr};
+};
+
+/// The candidates of the semi-global pass run after window c is associated,
+/// one window behind (Sec. 3.3.2; docs/sdat.md): `starts` began in window
+/// c - 1, so their first tracklet has met its continuation in c; `ends` are
+/// trajectories that ended in c - 2 or before. Per (end, start), the cheapest
+/// of:
+///  - kGap: GapLinkCandidates for ends in c - 2 - max_gap_windows .. c - 3;
+///  - kGapDroppingLast (gap_drop_last_tracklet): the same from the end
+///    without its last tracklet, when that tracklet continued the one before
+///    it in the next window, at the extra cost of the dropped tracklet's
+///    terms of Eq. 6 (-dE at extraction) less the smoothness at its start,
+///    its inliers counted among the gap's unexplained points;
+///  - kConsecutive (gap_relink_consecutive): for ends in c - 2, the
+///    consecutive link to the start's first tracklet again
+///    (ConsecutiveLinkCandidates, with the smoothness at that tracklet's end).
+/// `gap_points` are the unexplained moving points of windows
+/// c - 1 - max_gap_windows .. c - 2. Links index `ends` (from) and `starts`
+/// (to), sorted by (from, to).
+std::vector<Link> SemiGlobalCandidates(int c, const std::vector<OpenTrajectory>& ends,
+                                       const std::vector<OpenTrajectory>& starts,
+                                       const SdatEnergy& energy,
+                                       const std::vector<SpaceTimePoint>& gap_points);
+
+/// What dropping its last tracklet `last` changes in the terms of Eq. 6 of
+/// trajectory x: the tracklet's own terms leave (-dE at extraction) and so
+/// does the smoothness at its start. @pre x has three or more control points.
+double DropLastTrackletCost(const SdatTrajectory& x, const Tracklet& last,
+                            const SdatEnergy& energy);
 
 /// The best compatible set of links: a maximum-weight clique (Cliquer) of the
 /// graph with one vertex per candidate, weighted by its energy reduction, and

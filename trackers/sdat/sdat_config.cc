@@ -37,6 +37,8 @@ void SdatConfig::Serialize(Archive& a) {
   a.Visit("max_gap_windows", &max_gap_windows, AtLeast(0));
   a.Visit("gap_data_term", &gap_data_term);
   a.Visit("gap_data_bin_s", &gap_data_bin_s, Positive());
+  a.Visit("gap_drop_last_tracklet", &gap_drop_last_tracklet);
+  a.Visit("gap_relink_consecutive", &gap_relink_consecutive);
   a.Visit("count_ending_energy", &count_ending_energy);
   a.Visit("min_track_duration_s", &min_track_duration_s, NonNegative());
   a.Visit("min_track_displacement_m", &min_track_displacement_m, NonNegative());

@@ -175,6 +175,26 @@ struct SdatConfig {
   /// 20 % (57 % with gap_data_term off, 55 % with the bound; docs/sdat.md).
   /// @pre in (0, window_s]
   double gap_data_bin_s{0.1};
+  /// Whether a semi-global link may also leave from a trajectory as it would
+  /// end without its last tracklet, when that tracklet joined it consecutively
+  /// (our addition). A trajectory's last tracklet is where its person was lost,
+  /// and is often off: pulled by a neighbour's returns or cut short by an
+  /// occlusion, it runs at 2-2.5 m/s or sideways, and the straight piece from
+  /// its end kinks more than a link saves (polyterrasse seed 1, 300 s: of 25
+  /// new tracks on a person lost 0.5-3 s before, by more than 1.3 m/s in 15,
+  /// docs/sdat.md). Dropping it costs its own
+  /// terms of Eq. 6 (-dE at extraction), saves the smoothness at its start,
+  /// and its points count as the gap's unexplained points.
+  bool gap_drop_last_tracklet{true};
+  /// Whether the semi-global pass also reconsiders the consecutive link it
+  /// refused between a trajectory's last tracklet and a new trajectory's first
+  /// (our addition). That link was weighed against the new tracklet's far end
+  /// as RANSAC left it, where the new trajectory's next window has not yet
+  /// pulled it (a tracklet's ends come from the sparse first and last sweeps);
+  /// one window later the end is shared with its continuation, and the
+  /// smoothness there counts too. The semi-global pass runs one window behind
+  /// for every new trajectory for the same reason.
+  bool gap_relink_consecutive{true};
   /// Whether links are selected by what they gain over dropping the
   /// trajectory they continue when that trajectory's energy is positive
   /// (SelectLinks with from_energy; our reading of Eq. 6 for the windowed

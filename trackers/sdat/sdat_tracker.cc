@@ -196,51 +196,75 @@ void SdatTracker::Associate(int c, std::vector<Tracklet> found,
         open_.erase(y_key);
       }
     }
-    // Window c - 1 is associated on both sides: its points are no longer needed.
-    for (int i : current) {
-      tracklets_[i].inliers.clear();
-      tracklets_[i].inliers.shrink_to_fit();
-    }
     LinkAcrossGaps(c);
-    RetireBefore(c - config_.max_gap_windows);
-    // Window c can lie in the gaps of links made from window c + 2 on, up to
-    // c + 1 + max_gap_windows.
+    // Window c - 1 is associated on both sides and its new trajectories have
+    // met the semi-global pass: its points are no longer needed, but where a
+    // trajectory ends (a later link may drop that tracklet and count its
+    // points in the gap, or reconsider the consecutive link from it).
+    const bool keep_ends = config_.gap_drop_last_tracklet || config_.gap_relink_consecutive;
+    for (int i : current) {
+      const auto it = trajectory_of_.find(i);
+      if (!keep_ends || it == trajectory_of_.end() || open_.at(it->second).tracklets.back() != i) {
+        ReleaseInliers(i);
+      }
+    }
+    RetireBefore(c - 1 - config_.max_gap_windows);
+    // Window c can lie in the gaps of links made from window c + 2 on (to
+    // trajectories that start in c + 1), up to c + 1 + max_gap_windows.
     if (!unexplained.empty()) unexplained_[c] = std::move(unexplained);
     unexplained_.erase(unexplained_.begin(), unexplained_.lower_bound(c - config_.max_gap_windows));
   }
 }
 
-// The semi-global pass: trajectories that ended two or more windows ago meet
-// the ones that start in window c.
+// The semi-global pass, one window behind (SemiGlobalCandidates): the
+// trajectories that started in window c - 1 meet those that ended before.
 void SdatTracker::LinkAcrossGaps(int c) {
-  std::vector<int> end_keys, start_keys;
-  for (const auto& [key, t] : open_) {
-    if (t.last_window <= c - 2 && t.last_window >= c - 1 - config_.max_gap_windows) {
-      end_keys.push_back(key);
-    }
-    if (t.first_window == c) start_keys.push_back(key);
-  }
-  if (end_keys.empty() || start_keys.empty()) return;
-  std::vector<const SdatTrajectory*> ends, starts;
+  std::vector<int> start_keys, end_keys;
+  std::vector<OpenTrajectory> starts, ends;
   std::vector<double> end_energy;
-  for (int key : end_keys) {
-    ends.push_back(&open_.at(key));
-    end_energy.push_back(config_.count_ending_energy ? open_.at(key).energy : 0.0);
+  for (const auto& [key, t] : open_) {
+    if (t.first_window == c - 1) {
+      start_keys.push_back(key);
+      starts.push_back({.trajectory = &t, .first = &tracklets_[t.tracklets.front()]});
+    } else if (t.last_window <= c - 2) {
+      end_keys.push_back(key);
+      const std::size_t m = t.tracklets.size();
+      ends.push_back({.trajectory = &t,
+                      .last = &tracklets_[t.tracklets.back()],
+                      .before_last = m >= 2 ? &tracklets_[t.tracklets[m - 2]] : nullptr});
+      end_energy.push_back(config_.count_ending_energy ? t.energy : 0.0);
+    }
   }
-  for (int key : start_keys) starts.push_back(&open_.at(key));
-  // The unexplained points of the windows a gap can span: c - 1 - max_gap_windows .. c - 1.
+  if (starts.empty() || ends.empty()) return;
+  // The unexplained points of the windows a gap can span: c - 1 - max_gap_windows .. c - 2.
   std::vector<SpaceTimePoint> gap_points;
   for (auto it = unexplained_.lower_bound(c - 1 - config_.max_gap_windows);
-       it != unexplained_.end() && it->first < c; ++it) {
+       it != unexplained_.end() && it->first < c - 1; ++it) {
     gap_points.insert(gap_points.end(), it->second.begin(), it->second.end());
   }
-  const std::vector<Link> links =
-      SelectLinks(GapLinkCandidates(ends, starts, energy_, gap_points), end_energy);
-  for (const Link& link : links) {
+  const std::vector<Link> chosen =
+      SelectLinks(SemiGlobalCandidates(c, ends, starts, energy_, gap_points), end_energy);
+  for (const Link& link : chosen) {
     SdatTrajectory& x = open_.at(end_keys[link.from]);
     SdatTrajectory& y = open_.at(start_keys[link.to]);
-    x.t_s.insert(x.t_s.end(), y.t_s.begin(), y.t_s.end());
-    x.p_W.insert(x.p_W.end(), y.p_W.begin(), y.p_W.end());
+    std::size_t shared = 0;  // control points of y that x already has
+    if (link.kind == LinkKind::kGapDroppingLast) {
+      const int dropped = x.tracklets.back();
+      x.energy += DropLastTrackletCost(x, tracklets_[dropped], energy_);
+      x.t_s.pop_back();
+      x.p_W.pop_back();
+      x.tracklets.pop_back();
+      trajectory_of_.erase(dropped);
+      ReleaseInliers(dropped);
+    } else if (link.kind == LinkKind::kConsecutive) {
+      tracklets_[x.tracklets.back()].end_W = link.merged_W;
+      tracklets_[y.tracklets.front()].begin_W = link.merged_W;
+      x.p_W.back() = link.merged_W;
+      shared = 1;
+    }
+    ReleaseInliers(x.tracklets.back());
+    x.t_s.insert(x.t_s.end(), y.t_s.begin() + shared, y.t_s.end());
+    x.p_W.insert(x.p_W.end(), y.p_W.begin() + shared, y.p_W.end());
     x.tracklets.insert(x.tracklets.end(), y.tracklets.begin(), y.tracklets.end());
     for (int i : y.tracklets) trajectory_of_[i] = end_keys[link.from];
     x.last_window = y.last_window;
@@ -249,10 +273,16 @@ void SdatTracker::LinkAcrossGaps(int c) {
   }
 }
 
+void SdatTracker::ReleaseInliers(int tracklet) {
+  tracklets_[tracklet].inliers.clear();
+  tracklets_[tracklet].inliers.shrink_to_fit();
+}
+
 // Trajectories that ended before `window` can no longer be linked.
 void SdatTracker::RetireBefore(int window) {
   for (auto it = open_.begin(); it != open_.end();) {
     if (it->second.last_window < window) {
+      ReleaseInliers(it->second.tracklets.back());
       for (int i : it->second.tracklets) trajectory_of_.erase(i);
       closed_.push_back(std::move(it->second));
       it = open_.erase(it);
@@ -272,6 +302,11 @@ std::vector<Track> SdatTracker::Finish() {
   for (const LabelledSweep& l : rest) OnLabelled(l);
   while (!points_.empty()) CompleteWindow(next_window_++);
   ProcessComplete();
+  // The trajectories that started in the last window.
+  {
+    StageTimer timer(&stats_.association_s);
+    LinkAcrossGaps(next_window_);
+  }
   RetireBefore(next_window_ + 1);
   std::vector<const SdatTrajectory*> kept;
   for (const SdatTrajectory& t : closed_) {

@@ -104,6 +104,7 @@ class SdatTracker {
   void Associate(int c, std::vector<Tracklet> found, std::vector<SpaceTimePoint> unexplained);
   void LinkAcrossGaps(int c);
   void RetireBefore(int window);
+  void ReleaseInliers(int tracklet);
 
   SdatConfig config_;
   SdatEnergy energy_;
