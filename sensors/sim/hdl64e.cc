@@ -38,6 +38,14 @@ void Hdl64eConfig::Serialize(Archive& a) {
   a.Visit("dropout_probability", &dropout_probability, Between(0, 1));
   a.Visit("intensity_reference_range_m", &intensity_reference_range_m, Positive());
   a.Visit("phase_s", &phase_s, NonNegative());
+  a.Visit("beam_divergence_mrad", &beam_divergence_mrad, Between(0, 20));
+  a.Visit("beam_subrays", &beam_subrays);
+  if (a.reading() && !BeamDivergence::IsSubrayCount(beam_subrays)) {
+    a.FailAt("beam_subrays", std::to_string(beam_subrays) +
+                                 " is not a sub-ray count of the pattern; expected 7, 19, 37 or "
+                                 "61 (the centre and 1 to 4 hexagonal rings)");
+  }
+  a.Visit("range_resolution_m", &range_resolution_m, Positive());
   a.Require(range_at_80pct_m > range_at_10pct_m,
             "range_at_80pct_m must exceed range_at_10pct_m (a brighter target is seen farther)");
   a.Require(max_range_m > min_range_m, "max_range_m must exceed min_range_m");
@@ -69,6 +77,10 @@ Hdl64eModel::Hdl64eModel(const Hdl64eConfig& config, VelodyneCalibration calibra
   direction0_S_.resize(calibration_.num_lasers());
   for (int laser = 0; laser < num_lasers(); ++laser) {
     calibration_.BeamAt(laser, 0.0, &origin0_S_[laser], &direction0_S_[laser]);
+  }
+  if (config.beam_divergence_mrad > 0.0) {
+    divergence_.emplace(config.beam_divergence_mrad * 1e-3, config.beam_subrays,
+                        config.range_resolution_m, exponent_);
   }
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "base/archive.h"
+#include "sensors/sim/beam_divergence.h"
 #include "sensors/sim/firing.h"
 #include "sensors/stream/velodyne_calibration.h"
 
@@ -53,6 +55,22 @@ namespace footfall {
 /// not its law): 255 * rho_eff, falling as (intensity_reference_range_m / d)^k
 /// beyond intensity_reference_range_m, at least 1 for any return. A share
 /// dropout_probability of firings returns nothing whatever they hit (chosen).
+///
+/// Beam divergence (optional, off by default). With beam_divergence_mrad > 0
+/// each firing is cast as beam_subrays sub-rays spread over the beam's cone
+/// from the laser's own origin at the firing's own time, and read back as the
+/// strongest echo, sub-ray hits within range_resolution_m of each other merged
+/// into one at their energy-weighted mean range: the mixed returns a real
+/// sensor gives on an edge (BeamDivergence). Velodyne's S2 data sheet and
+/// manual give no divergence figure that footfall could find; models of the
+/// HDL-64E elsewhere use 0.7 mrad (HELIOS++, data/scanners_tls.xml,
+/// beamDivergence_rad) or a spot of 3.3 x 0.7 mrad (MAVS,
+/// src/sensors/lidar/hdl64e.cpp), so the key has no data-sheet default. The
+/// S2 reports one return per laser and firing (the packet has one distance;
+/// dual returns came with the S3, as ros-drivers/velodyne issue 198 reads its
+/// manual), hence
+/// the strongest echo. Noise, dropouts, quantisation, the detection law and
+/// intensity then apply to that echo as to a single ray's hit.
 struct Hdl64eConfig {
   /// Spin rate of the head (manual: 5 to 20 Hz, set through the serial command
   /// interface; default 10 Hz, 600 rpm). @pre in [5, 20]
@@ -76,6 +94,17 @@ struct Hdl64eConfig {
   double intensity_reference_range_m{10.0};  ///< Chosen. @pre > 0
   /// Time of column 0; offsets unsynchronised sensors. @pre >= 0
   double phase_s{0.0};
+  /// Full-angle divergence of each beam (1/e^2 diameter per metre of range);
+  /// 0 casts one ray per firing. Chosen (see above). @pre in [0, 20]
+  double beam_divergence_mrad{0.0};
+  /// Sub-rays a divergent beam is cast as: the centre and 1 to 4 hexagonal
+  /// rings (BeamDivergence). 7 is the centre and one ring. @pre 7, 19, 37 or 61
+  int beam_subrays{7};
+  /// Surfaces closer than this along a divergent beam give one merged echo:
+  /// half the pulse length, c * 5 ns / 2 = 0.75 m for a 5 ns pulse (chosen:
+  /// the pulse BlenSor's HDL-64E S2 model uses, not found in Velodyne's data
+  /// sheet; HELIOS++ uses 10 ns). @pre > 0
+  double range_resolution_m{0.75};
 
   void Serialize(Archive& a);
 };
@@ -107,6 +136,9 @@ class Hdl64eModel {
   void FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing>* out) const;
   /// The sensor's reading of a beam's true hit; as LdaModel::Measure.
   LaserReturn Measure(const Firing& firing, const TrueHit& hit, FiringRng rng) const;
+  /// The sub-ray pattern of a divergent beam; nullptr when beam_divergence_mrad
+  /// is 0 (one ray per firing). Measure takes its Combine as the hit.
+  const BeamDivergence* divergence() const { return divergence_ ? &*divergence_ : nullptr; }
 
  private:
   Hdl64eConfig config_;
@@ -118,6 +150,7 @@ class Hdl64eModel {
   // (VelodyneCalibration::BeamAt), so a column needs one sine and cosine.
   std::vector<Eigen::Vector3d> origin0_S_;
   std::vector<Eigen::Vector3d> direction0_S_;
+  std::optional<BeamDivergence> divergence_;
 };
 
 /// The calibration an Hdl64eConfig names (the built-in table for `default`).

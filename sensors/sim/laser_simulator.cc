@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <span>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -20,6 +21,7 @@ struct LaserSimulator::Unit {
   std::optional<Hdl64eModel> hdl;
   std::uint64_t noise_key{0};
   std::uint64_t foliage_key{0};
+  std::uint64_t subray_foliage_key{0};  // divergent HDL-64E beams' sub-rays
   double max_distance_m{0.0};
   // The frame being filled: a scan (LD-A) or a sweep (HDL-64E).
   std::optional<LaserScan> scan;
@@ -60,6 +62,7 @@ LaserSimulator::LaserSimulator(const SceneConfig& scene, std::vector<LaserSensor
     const std::string prefix = "sensor/" + sensors_[i].name + "/";
     unit->noise_key = DeriveRng(master_seed, prefix + "noise")();
     unit->foliage_key = DeriveRng(master_seed, prefix + "foliage")();
+    unit->subray_foliage_key = DeriveRng(master_seed, prefix + "foliage/subrays")();
     if (const auto* lda = std::get_if<LdaConfig>(&sensors_[i].config)) {
       unit->lda.emplace(*lda);
       unit->max_distance_m = lda->max_range_m;
@@ -83,6 +86,17 @@ LaserSimulator::LaserSimulator(const SceneConfig& scene, std::vector<LaserSensor
 }
 
 LaserSimulator::~LaserSimulator() = default;
+
+// A divergent HDL-64E beam as its sub-rays' echo; any other as one ray (the
+// undiverged path, unchanged: the same ray, the same foliage stream).
+TrueHit LaserSimulator::CastBeam(const Unit& u, const SceneRay& ray) const {
+  const BeamDivergence* beam = u.hdl ? u.hdl->divergence() : nullptr;
+  if (!beam) return scene_.Cast(ray);
+  std::array<TrueHit, BeamDivergence::kMaxSubrays> hits;
+  const auto n = static_cast<std::size_t>(beam->num_subrays());
+  beam->CastSubrays(scene_, ray, u.subray_foliage_key, std::span(hits.data(), n));
+  return beam->Combine(std::span<const TrueHit>(hits.data(), n));
+}
 
 const Hdl64eModel* LaserSimulator::hdl64e(int id) const {
   const Unit& u = *units_.at(static_cast<std::size_t>(id));
@@ -148,8 +162,20 @@ void LaserSimulator::GatherFirings(double t_begin_s, double t_end_s) {
     }
     block.coverage.Clear();
     const Eigen::Isometry3d& X_WS = sensors_[u.id].X_WS;
+    const BeamDivergence* beam = u.hdl ? u.hdl->divergence() : nullptr;
+    BeamDivergence::Directions subrays;
     for (const Firing& f : block.firings) {
-      block.coverage.Add(X_WS * f.origin_S, X_WS.linear() * f.direction_S, f.t_s);
+      const Eigen::Vector3d origin_W = X_WS * f.origin_S;
+      const Eigen::Vector3d direction_W = X_WS.linear() * f.direction_S;
+      if (!beam) {
+        block.coverage.Add(origin_W, direction_W, f.t_s);
+        continue;
+      }
+      // Sub-rays reach beside their beam, where the scene must pose too.
+      beam->SubrayDirections(direction_W, &subrays);
+      for (int j = 0; j < beam->num_subrays(); ++j) {
+        block.coverage.Add(origin_W, subrays[static_cast<std::size_t>(j)], f.t_s);
+      }
     }
   });
   std::size_t total = 0;
@@ -195,7 +221,7 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
                           ray.max_distance_m = u.max_distance_m;
                           ray.foliage_key = u.foliage_key;
                           ray.index = static_cast<std::uint64_t>(f.index);
-                          const TrueHit hit = scene_.Cast(ray);
+                          const TrueHit hit = CastBeam(u, ray);
                           const FiringRng rng(u.noise_key, static_cast<std::uint64_t>(f.index));
                           LaserReturn r = u.lda ? u.lda->Measure(f, hit, rng)
                                                 : u.hdl->Measure(f, hit, rng);

@@ -65,8 +65,10 @@ struct LaserOutput {
 ///
 /// Randomness: sensor NAME draws its range noise and dropouts from
 /// DeriveRng(master_seed, "sensor/NAME/noise") and its foliage decisions from
-/// "sensor/NAME/foliage", one counter-based stream per firing (FiringRng), so
-/// the outputs are byte-identical whatever num_threads. (Cutting the run into
+/// "sensor/NAME/foliage" (the sub-rays of a divergent HDL-64E beam from
+/// "sensor/NAME/foliage/subrays", BeamDivergence::CastSubrays), one
+/// counter-based stream per firing or sub-ray (FiringRng), so the outputs are
+/// byte-identical whatever num_threads. (Cutting the run into
 /// other intervals moves the motion-blur time steps, and so hit points by far
 /// less than a millimetre.)
 class LaserSimulator {
@@ -97,6 +99,7 @@ class LaserSimulator {
   struct Block;    // the firings of one sensor in part of a window
   void GatherFirings(double t_begin_s, double t_end_s);
   void AppendColumn(Unit& unit, const LaserSensor& sensor, LaserOutput* out);
+  TrueHit CastBeam(const Unit& unit, const SceneRay& ray) const;
   LaserScene scene_;
   std::vector<LaserSensor> sensors_;
   std::vector<std::unique_ptr<Unit>> units_;

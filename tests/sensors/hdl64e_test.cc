@@ -1,6 +1,8 @@
 #include "sensors/sim/hdl64e.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <gmock/gmock.h>
@@ -9,6 +11,7 @@
 #include "tests/real_data.h"
 
 #include "base/input_error.h"
+#include "base/random.h"
 #include "sensor_test_util.h"
 
 namespace footfall {
@@ -37,6 +40,28 @@ TEST(Hdl64eConfigTest, RejectsBadValuesByName) {
               ThrowsMessage<InputError>(HasSubstr("file 'no_such.yaml' does not exist")));
   EXPECT_THAT([] { ReadYamlText<Hdl64eConfig>("range_at_80pct_m: 40"); },
               ThrowsMessage<InputError>(HasSubstr("range_at_80pct_m must exceed")));
+  EXPECT_THAT([] { ReadYamlText<Hdl64eConfig>("beam_divergence_mrad: 25"); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("<text>:1:23: beam_divergence_mrad: 25 is out of range")));
+  EXPECT_THAT([] { ReadYamlText<Hdl64eConfig>("beam_subrays: 8"); },
+              ThrowsMessage<InputError>(HasSubstr(
+                  "<text>:1:15: beam_subrays: 8 is not a sub-ray count of the pattern; "
+                  "expected 7, 19, 37 or 61")));
+  EXPECT_THAT([] { ReadYamlText<Hdl64eConfig>("range_resolution_m: 0"); },
+              ThrowsMessage<InputError>(HasSubstr("range_resolution_m: 0 is out of range")));
+}
+
+TEST(Hdl64eConfigTest, DivergenceIsOffByDefault) {
+  const Hdl64eConfig c = ReadYamlText<Hdl64eConfig>("{}");
+  EXPECT_EQ(c.beam_divergence_mrad, 0.0);
+  EXPECT_EQ(c.beam_subrays, 7);
+  EXPECT_EQ(c.range_resolution_m, 0.75);  // c x 5 ns / 2
+  EXPECT_EQ(Hdl64eModel(c, LoadHdl64eCalibration(c)).divergence(), nullptr);
+  const Hdl64eConfig on =
+      ReadYamlText<Hdl64eConfig>("{beam_divergence_mrad: 3, beam_subrays: 19}");
+  const Hdl64eModel m(on, LoadHdl64eCalibration(on));
+  ASSERT_NE(m.divergence(), nullptr);
+  EXPECT_EQ(m.divergence()->num_subrays(), 19);
 }
 
 TEST(Hdl64eConfigTest, LoadsARealDbXmlTable) {
@@ -92,18 +117,23 @@ Hdl64eConfig Noiseless() {
   return c;
 }
 
-// The sweeps completed in [0, duration_s]; the first ends 46 us after 0.1 s.
-std::vector<LaserSweep> SweepsInRoom(const Hdl64eConfig& config, double duration_s) {
-  Room room;
-  LaserSensor sensor{.name = "hdl", .X_WS = PoseConfig{.position_m = {0, 0, 8}}.ToIsometry(),
-                     .config = config};
+// The sweeps completed in [0, duration_s] of sensor "hdl" at X_WS, seed 11;
+// the first ends 46 us after 0.1 s.
+std::vector<LaserSweep> SweepsIn(const SceneConfig& scene, const Eigen::Isometry3d& X_WS,
+                                 const Hdl64eConfig& config, double duration_s) {
+  LaserSensor sensor{.name = "hdl", .X_WS = X_WS, .config = config};
   World world = testing::EmptyWorld(duration_s);
-  LaserSimulator lasers(room.scene, {sensor}, 11, {});
+  LaserSimulator lasers(scene, {sensor}, 11, {});
   std::vector<LaserSweep> sweeps;
   testing::Drive(world, lasers, duration_s, 0.05, [&](const LaserOutput& out) {
     for (const LaserSweep& s : out.sweeps) sweeps.push_back(s);
   });
   return sweeps;
+}
+
+std::vector<LaserSweep> SweepsInRoom(const Hdl64eConfig& config, double duration_s) {
+  return SweepsIn(Room().scene, PoseConfig{.position_m = {0, 0, 8}}.ToIsometry(), config,
+                  duration_s);
 }
 
 TEST(Hdl64eSimulationTest, EachRingsElevationMatchesTheCalibration) {
@@ -225,6 +255,159 @@ TEST(Hdl64eSimulationTest, ReachFollowsReflectivity) {
   EXPECT_EQ(near_returns, near_hits);
   EXPECT_GT(far_hits, 100);
   EXPECT_EQ(far_returns, 0);
+}
+
+// Without divergence each firing is one ray, as before the divergence keys
+// existed: every return equals, byte for byte, the single-ray law applied by
+// hand to its firing (LaserScene::Cast of the beam from its own origin with
+// the "sensor/hdl/foliage" stream, then Measure with the "sensor/hdl/noise"
+// stream), whatever beam_subrays and range_resolution_m say. A tree in the
+// room makes the foliage draws matter; noise and dropouts are on. The same
+// check on a divergent run finds differences, so it can fail.
+TEST(Hdl64eSimulationTest, WithoutDivergenceEachFiringIsOneRayAsBefore) {
+  Room room;
+  TreeConfig tree;  // id 6, after the four walls
+  tree.center_m = {8, 0};
+  room.scene.trees.push_back(tree);
+  const Eigen::Isometry3d X_WS = PoseConfig{.position_m = {0, 0, 8}}.ToIsometry();
+  LaserScene scene(room.scene);
+  World world = testing::EmptyWorld(0.15);
+  world.AdvanceTo(0.15);
+  scene.Update(world, 0.0, 0.15, 0.0025, {});
+  const std::uint64_t noise_key = DeriveRng(11, "sensor/hdl/noise")();
+  const std::uint64_t foliage_key = DeriveRng(11, "sensor/hdl/foliage")();
+  // Returns that differ from the single-ray law, and returns on the crown.
+  auto compare = [&](const Hdl64eConfig& c, int* on_crown) {
+    const std::vector<LaserSweep> sweeps = SweepsIn(room.scene, X_WS, c, 0.15);
+    EXPECT_EQ(sweeps.size(), 1u);
+    const Hdl64eModel model(c, LoadHdl64eCalibration(c));
+    std::vector<Firing> firings;
+    model.FiringsIn(sweeps[0].t_start_s, sweeps[0].t_end_s + 1e-9, &firings);
+    // A sweep lists a column's lasers as they fire, 0, 32, 1, 33, ...
+    std::stable_sort(firings.begin(), firings.end(), [](const Firing& a, const Firing& b) {
+      return a.t_s < b.t_s || (a.t_s == b.t_s && a.beam < b.beam);
+    });
+    EXPECT_EQ(firings.size(), sweeps[0].returns.size());
+    int differ = 0;
+    for (std::size_t i = 0; i < std::min(firings.size(), sweeps[0].returns.size()); ++i) {
+      const Firing& f = firings[i];
+      const SceneRay ray{.origin_W = X_WS * f.origin_S,
+                         .direction_W = X_WS.linear() * f.direction_S,
+                         .t_s = f.t_s,
+                         .max_distance_m = c.max_range_m,
+                         .foliage_key = foliage_key,
+                         .index = static_cast<std::uint64_t>(f.index)};
+      const FiringRng rng(noise_key, static_cast<std::uint64_t>(f.index));
+      const LaserReturn e = model.Measure(f, scene.Cast(ray), rng);
+      const LaserReturn& r = sweeps[0].returns[i];
+      *on_crown += r.label.id == 6 && r.has_return;
+      differ += !(r.t_s == e.t_s && r.beam == e.beam && r.has_return == e.has_return &&
+                  r.range_m == e.range_m && r.intensity == e.intensity && r.label == e.label &&
+                  r.p_S == e.p_S);
+    }
+    return differ;
+  };
+  Hdl64eConfig off;
+  off.beam_subrays = 19;          // both ignored without divergence
+  off.range_resolution_m = 3.0;
+  int on_crown = 0;
+  EXPECT_EQ(compare(off, &on_crown), 0);
+  EXPECT_GT(on_crown, 200);
+  Hdl64eConfig on = off;
+  on.beam_divergence_mrad = 3.0;
+  int unused = 0;
+  EXPECT_GT(compare(on, &unused), 200);
+}
+
+// A box's vertical edge in front of a wall. The sensor 8 m up at x = -0.5; the
+// box's front face at y = 8 for x < 0 (reflectivity 0.4, id 3), the wall's
+// face at y = 9.6 (0.5, id 2), both 60 m tall, so that every laser meets one of
+// them. Seen from x = -0.5 the box's side face x = 0 looks away from the sensor:
+// a ray passing right of the edge runs on to the wall. With a 10 mrad beam (w
+// = 5 mrad, 7 sub-rays), sub-ray j meets the front plane at x8 - t alpha_j h /
+// d_y (alpha_j its horizontal offset, |alpha_j| <= w; t the beam's range to the
+// plane, h / d_y = 1 / cos of its horizontal angle to the plane's normal; by
+// hand from the sub-ray's side vector z x d, vertical offsets do not move it
+// in x), with x8 where the beam's axis meets it. So a firing farther than
+// 1.1 w t h / d_y from the edge has all its sub-rays on one surface and returns
+// its range; nearer than 0.9 w t, the ring straddles the edge. The wall lies
+// 1.6 / d_y = 1.6 to 1.8 m behind the box along the beam.
+TEST(Hdl64eSimulationTest, DivergentBeamsMixReturnsOnEdgesWithinTheRangeResolution) {
+  SceneConfig scene;
+  scene.walls.push_back(
+      {.name = "", .from_m = {-30, 9.7}, .to_m = {30, 9.7}, .height_m = 60});  // id 2
+  scene.boxes.push_back(
+      {.name = "", .center_m = {-10, 8.5}, .size_m = {20, 1, 60}});  // id 3
+  const Eigen::Isometry3d X_WS = PoseConfig{.position_m = {-0.5, 0, 8}}.ToIsometry();
+  const VelodyneCalibration cal = LoadHdl64eCalibration({});
+  constexpr double kW = 0.005;
+  struct Counts {
+    int far = 0, far_between = 0, mixed = 0, mixed_between = 0, mixed_box = 0, mixed_wall = 0;
+  };
+  auto run = [&](double range_resolution_m) {
+    Hdl64eConfig c = Noiseless();
+    c.beam_divergence_mrad = 2 * kW * 1e3;
+    c.range_resolution_m = range_resolution_m;
+    const std::vector<LaserSweep> sweeps = SweepsIn(scene, X_WS, c, 0.15);
+    EXPECT_EQ(sweeps.size(), 1u);
+    Counts n;
+    for (const LaserReturn& r : sweeps[0].returns) {
+      Eigen::Vector3d o_S, d;
+      cal.BeamAt(r.beam, r.azimuth_deg, &o_S, &d);
+      const Eigen::Vector3d o = X_WS * o_S;
+      if (d.y() < 0.5) continue;
+      const double t_box = (8.0 - o.y()) / d.y(), t_wall = (9.6 - o.y()) / d.y();
+      const double x8 = o.x() + t_box * d.x();
+      const double reach = kW * t_box * std::hypot(d.x(), d.y()) / d.y();
+      if (std::abs(x8) > 1.0 || std::abs(std::abs(x8) - reach) < 0.1 * reach) continue;
+      EXPECT_TRUE(r.has_return) << "laser " << r.beam << " at " << r.azimuth_deg;
+      // 2 mm quantisation; and sub-rays on one side of the edge only may lie
+      // up to w t d_x / d_y = 3 mm nearer or farther than the axis on average.
+      const bool on_box = std::abs(r.range_m - t_box) < 0.006;
+      const bool on_wall = std::abs(r.range_m - t_wall) < 0.006;
+      const bool between = r.range_m > t_box + 0.02 && r.range_m < t_wall - 0.02;
+      EXPECT_TRUE(on_box || on_wall || between) << r.range_m << " for " << t_box << ", " << t_wall;
+      if (std::abs(x8) > reach) {
+        // Far from the edge: the surface the whole beam meets, range and label.
+        ++n.far;
+        n.far_between += between;
+        EXPECT_TRUE(x8 < 0 ? on_box : on_wall) << "x8 " << x8 << " range " << r.range_m;
+        EXPECT_EQ(r.label.id, x8 < 0 ? 3 : 2);
+        continue;
+      }
+      ++n.mixed;
+      n.mixed_between += between;
+      n.mixed_box += on_box;
+      n.mixed_wall += on_wall;
+      // The strongest or merged echo's label is one of the two surfaces; one
+      // at a surface's own range is that surface's.
+      EXPECT_TRUE(r.label.id == 2 || r.label.id == 3);
+      if (on_box || on_wall) {
+        EXPECT_EQ(r.label.id, on_box ? 3 : 2);
+      }
+    }
+    return n;
+  };
+  // 0.75 m (the default, c x 5 ns / 2): box and wall lie farther apart, so
+  // near the edge the strongest echo wins, at its own range: never between.
+  const Counts apart = run(0.75);
+  EXPECT_GT(apart.far, 5000);
+  EXPECT_EQ(apart.far_between, 0);
+  EXPECT_GT(apart.mixed, 100);  // about 3 columns within the footprint for each laser
+  EXPECT_EQ(apart.mixed_between, 0);
+  EXPECT_GT(apart.mixed_box, 20);
+  EXPECT_GT(apart.mixed_wall, 20);
+  // 2.5 m: the two lie within the range resolution, and every firing whose ring
+  // straddles the edge returns a mixed range between them (the smallest share
+  // across, a ring sub-ray, 7.5% of the energy, moves it 0.1 m off either).
+  const Counts merged = run(2.5);
+  std::printf("far %d; within the footprint %d (0.75 m: %d on the box, %d on the wall; "
+              "2.5 m: %d between)\n",
+              apart.far, apart.mixed, apart.mixed_box, apart.mixed_wall, merged.mixed_between);
+  EXPECT_EQ(merged.far, apart.far);
+  EXPECT_EQ(merged.far_between, 0);
+  EXPECT_EQ(merged.mixed_between, merged.mixed);
+  EXPECT_GT(merged.mixed, 100);
 }
 
 }  // namespace

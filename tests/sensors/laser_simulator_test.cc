@@ -19,11 +19,12 @@ namespace {
 struct Plaza {
   std::vector<LaserSensor> sensors;
   SceneConfig scene;
-  Plaza() {
+  explicit Plaza(double hdl_divergence_mrad) {
     scene.walls.push_back({.name = "north", .from_m = {-5, 21}, .to_m = {25, 21}});  // id 2
     Hdl64eConfig hdl;
     hdl.range_noise_sigma_m = 0.0;
     hdl.dropout_probability = 0.0;
+    hdl.beam_divergence_mrad = hdl_divergence_mrad;
     sensors.push_back({.name = "hdl", .X_WS = PoseConfig{.position_m = {10, 6, 1.2}}.ToIsometry(),
                        .config = hdl});
     LdaConfig lda;
@@ -38,8 +39,9 @@ struct Plaza {
 // [from_s, from_s + duration_s], handing each output and the world to `check`
 // while the world can still answer for the output's times.
 template <class Check>
-void RunPlaza(double from_s, double duration_s, int threads, Check check) {
-  Plaza plaza;
+void RunPlaza(double from_s, double duration_s, int threads, Check check,
+              double hdl_divergence_mrad = 0.0) {
+  Plaza plaza(hdl_divergence_mrad);
   World world(testing::PlazaConfig(1.5, 30), 4, from_s + duration_s + 1,
               testing::TestDir("plaza" + std::to_string(threads)));
   for (int k = 0; k <= static_cast<int>(from_s * 10); ++k) {
@@ -156,16 +158,22 @@ TEST(LaserSimulatorTest, LabelsAreRightForPeopleInFrontOfAWall) {
   EXPECT_GT(near_misses, 1000u);  // many wall beams passed close to someone
 }
 
+// All returns of the plaza over 0.3 s with `threads` threads.
+std::vector<LaserReturn> PlazaReturns(int threads, double hdl_divergence_mrad) {
+  std::vector<LaserReturn> all;
+  RunPlaza(
+      20.0, 0.3, threads,
+      [&](const World&, const LaserSimulator&, const LaserOutput& out) {
+        for (const LaserReturn* r : AllReturns(out)) all.push_back(*r);
+      },
+      hdl_divergence_mrad);
+  return all;
+}
+
 // Byte-identical outputs whatever the number of threads.
-TEST(LaserSimulatorTest, OutputDoesNotDependOnThreads) {
-  auto run = [](int threads) {
-    std::vector<LaserReturn> all;
-    RunPlaza(20.0, 0.3, threads, [&](const World&, const LaserSimulator&, const LaserOutput& out) {
-      for (const LaserReturn* r : AllReturns(out)) all.push_back(*r);
-    });
-    return all;
-  };
-  const std::vector<LaserReturn> one = run(1), two = run(2);
+void ExpectSameWhateverTheThreads(double hdl_divergence_mrad) {
+  const std::vector<LaserReturn> one = PlazaReturns(1, hdl_divergence_mrad);
+  const std::vector<LaserReturn> two = PlazaReturns(2, hdl_divergence_mrad);
   ASSERT_EQ(one.size(), two.size());
   ASSERT_GT(one.size(), 100000u);
   std::size_t people = 0;
@@ -178,6 +186,14 @@ TEST(LaserSimulatorTest, OutputDoesNotDependOnThreads) {
     people += a.label.kind == HitKind::kPerson;
   }
   EXPECT_GT(people, 100u);
+}
+
+TEST(LaserSimulatorTest, OutputDoesNotDependOnThreads) { ExpectSameWhateverTheThreads(0.0); }
+
+// With divergence, each sub-ray of each firing is cast by whichever thread
+// casts its firing; people walk through the beams, so sub-rays meet them.
+TEST(LaserSimulatorTest, DivergentOutputDoesNotDependOnThreads) {
+  ExpectSameWhateverTheThreads(3.0);
 }
 
 }  // namespace

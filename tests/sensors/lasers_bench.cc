@@ -7,6 +7,8 @@
 // BM_Hdl64eFull is the whole model (exact per-ray time with the bodies posed
 // every 2.5 ms, labels, noise, intensity); BM_Hdl64ePlain casts the same rays
 // with rtcIntersect1 on the static scene only, nothing else, in the same run.
+// BM_Hdl64eDivergent is the whole model with beam divergence on (3 mrad, 7
+// sub-rays per firing); its rays_per_s counts firings, as the others' do.
 //
 //   build-sensors/tests/sensors/lasers_bench --benchmark_min_time=3
 
@@ -93,6 +95,11 @@ void RunModel(benchmark::State& state, const LaserSensor& sensor) {
 }
 
 void BM_Hdl64eFull(benchmark::State& state) { RunModel(state, Hdl()); }
+void BM_Hdl64eDivergent(benchmark::State& state) {
+  LaserSensor sensor = Hdl();
+  std::get<Hdl64eConfig>(sensor.config).beam_divergence_mrad = 3.0;
+  RunModel(state, sensor);
+}
 
 // Posing and committing the bodies of one 0.1 s window for the HDL-64E's rays
 // alone, by motion step (0.1 ms units).
@@ -162,6 +169,7 @@ void BM_Hdl64ePlain(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Hdl64eFull)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Hdl64eDivergent)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hdl64ePlain)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LdaFull)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
