@@ -1,6 +1,7 @@
 #include "app/run.h"
 
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -62,12 +63,19 @@ std::string ScoreRun(const std::filesystem::path& dir) {
          ScoreText(report.all.identity.idf1, "");
 }
 
+// One decimal below 10 (a run slower than real time shows 0.3, not 0), whole above.
+std::string RealTimeFactorText(double factor) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(factor < 10.0 ? 1 : 0) << factor;
+  return s.str();
+}
+
 }  // namespace
 
 std::string RunSummary::Describe() const {
   std::ostringstream s;
   s << "footfall: simulated " << simulated_s << " s in " << std::round(wall_s * 100) / 100
-    << " s wall (" << std::round(simulated_s / std::max(wall_s, 1e-9)) << "x real time): "
+    << " s wall (" << RealTimeFactorText(simulated_s / std::max(wall_s, 1e-9)) << "x real time): "
     << persons << " persons (at most " << max_persons_at_once << " at once), " << vehicles
     << " vehicles\n"
     << "footfall: results in " << out_dir.string() << "/: gt.csv (" << gt_rows << " rows, "
