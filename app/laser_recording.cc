@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "sensors/io/mount_trajectory_csv.h"
 #include "sensors/io/scan_log.h"
 #include "sensors/io/velodyne_pcap.h"
 
@@ -23,9 +24,11 @@ std::map<int, int> CountReturns(const std::vector<LaserReturn>& returns) {
 }  // namespace
 
 std::optional<LaserSensor> ToLaserSensor(const SensorSpec& spec) {
-  if (spec.type == "lda") return LaserSensor{spec.name, spec.pose.ToIsometry(), spec.lda};
-  if (spec.type == "hdl64e") return LaserSensor{spec.name, spec.pose.ToIsometry(), spec.hdl64e};
-  return std::nullopt;
+  if (spec.type != "lda" && spec.type != "hdl64e") return std::nullopt;
+  LaserSensor sensor{.name = spec.name, .config = spec.lda, .trajectory = spec.Trajectory()};
+  if (spec.type == "hdl64e") sensor.config = spec.hdl64e;
+  if (sensor.trajectory.empty()) sensor.X_WS = spec.pose.ToIsometry();
+  return sensor;
 }
 
 struct LaserRecording::Writer {
@@ -58,6 +61,10 @@ LaserRecording::LaserRecording(const Scenario& scenario, const std::filesystem::
     } else {
       files_.push_back("lda_" + sensor.name + ".csv");
       writer->scans.emplace(dir / files_.back());
+    }
+    // A capture or scan log of a moving sensor needs the mount's path too.
+    if (record[id] && !sensor.trajectory.empty()) {
+      WriteMountTrajectoryCsv(sensor.trajectory, dir / ("trajectory_" + sensor.name + ".csv"));
     }
     writers_.push_back(std::move(writer));
     count_columns_.push_back("returns_" + sensor.name);

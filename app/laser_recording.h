@@ -19,8 +19,8 @@ std::optional<LaserSensor> ToLaserSensor(const SensorSpec& spec);
 /// The laser sensors of a run (the scenario's `lda` and `hdl64e` entries):
 /// simulates them interval by interval, writes their outputs into the run folder
 /// (docs/formats.md, "Laser outputs": lda_NAME.csv; hdl_NAME.pcap, .labels,
-/// .yaml), and counts each sensor's returns on each object for the visibility
-/// columns of gt.csv.
+/// .yaml; trajectory_NAME.csv for a moving mount), and counts each sensor's
+/// returns on each object for the visibility columns of gt.csv.
 ///
 ///   LaserRecording lasers(scenario, staging_dir);
 ///   for each frame k >= 1:  // world advanced to t_k, nothing before t_{k-1} forgotten

@@ -85,7 +85,8 @@ std::vector<std::filesystem::path> RenderRun(const RenderOptions& options) {
     }
   }
   // And from every HDL-64E capture (hdl_NAME.pcap, .labels, .yaml), height-
-  // filtered and thinned (render/hdl_points.h), placed by the sensor's pose.
+  // filtered and thinned (render/hdl_points.h), placed by the sensor's pose (or
+  // its moving mount's, at each return's time).
   for (const auto& entry : std::filesystem::directory_iterator(options.run_dir)) {
     const std::string file_name = entry.path().filename().string();
     if (!entry.is_regular_file() || !file_name.starts_with("hdl_") ||
@@ -105,7 +106,8 @@ std::vector<std::filesystem::path> RenderRun(const RenderOptions& options) {
     if (!std::filesystem::is_regular_file(labels)) labels.clear();
     std::filesystem::path yaml = entry.path();
     yaml.replace_extension(".yaml");
-    AppendHdlPoints(entry.path(), labels, yaml, spec->pose.ToIsometry(), &in.laser);
+    AppendHdlPoints(entry.path(), labels, yaml, spec->pose.ToIsometry(), spec->Trajectory(),
+                    &in.laser);
   }
   std::stable_sort(in.laser.begin(), in.laser.end(),
                    [](const LaserPoint& a, const LaserPoint& b) { return a.t_s < b.t_s; });

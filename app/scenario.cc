@@ -5,17 +5,59 @@
 #include <sstream>
 #include <utility>
 
+#include "base/number_text.h"
 #include "base/polygon.h"
 
 namespace footfall {
+
+void MountWaypointConfig::Serialize(Archive& a) {
+  if (a.reading()) {
+    a.Require(a.Has("t_s"), "a trajectory waypoint needs t_s (its time, seconds)");
+    a.Require(a.Has("position_m"), "a trajectory waypoint needs position_m: [x, y, z]");
+  }
+  a.Visit("t_s", &t_s);
+  pose.Serialize(a);
+}
+
+namespace {
+
+// The checks of a sensor's `trajectory:` that need the whole list.
+void CheckTrajectory(const SensorSpec& spec, Archive& a) {
+  if (!a.Has("trajectory")) return;
+  if (spec.type == "camera") {
+    a.FailAt("trajectory", "a camera is mounted static (pose); trajectory is for lda and "
+                           "hdl64e sensors");
+  }
+  if (a.Has("pose")) {
+    a.FailAt("trajectory", "give either pose (a static mount) or trajectory (a moving one), "
+                           "not both");
+  }
+  const std::vector<MountWaypointConfig>& w = spec.trajectory;
+  if (w.size() < 2) {
+    a.FailAt("trajectory", "a trajectory has " + std::to_string(w.size()) +
+                               " waypoints; expected at least two (a static mount is a pose)");
+  }
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    if (w[i].t_s > w[i - 1].t_s) continue;
+    a.FailAt("trajectory", "waypoint " + std::to_string(i) + " has t_s " +
+                               ShortestText(w[i].t_s) + ", not after waypoint " +
+                               std::to_string(i - 1) + "'s " + ShortestText(w[i - 1].t_s) +
+                               "; expected strictly increasing times");
+  }
+}
+
+}  // namespace
 
 void SensorSpec::Serialize(Archive& a) {
   a.Visit("name", &name);
   a.VisitChoice("type", &type, {"lda", "hdl64e", "camera"});
   // A Tsai-calibrated camera's pose is its calibration's (CameraConfig::tsai):
-  // not written, and rejected when given.
+  // not written, and rejected when given. A moving mount has no static pose,
+  // and a static one no trajectory: neither is written.
   const bool tsai_pose = type == "camera" && camera.tsai.has_value();
-  if (a.reading() || !tsai_pose) a.Visit("pose", &pose);
+  if (a.reading() || (!tsai_pose && trajectory.empty())) a.Visit("pose", &pose);
+  if (a.reading() || !trajectory.empty()) a.Visit("trajectory", &trajectory);
+  if (a.reading()) CheckTrajectory(*this, a);
   a.Visit("record", &record);
   if (type == "lda") lda.Serialize(a);
   if (type == "hdl64e") hdl64e.Serialize(a);
@@ -25,6 +67,15 @@ void SensorSpec::Serialize(Archive& a) {
                      "rz_rad, tx_mm, ty_mm, tz_mm; remove the entry's pose");
   }
   a.Require(!name.empty(), "a sensor needs a name");
+}
+
+MountTrajectory SensorSpec::Trajectory() const {
+  if (trajectory.empty()) return {};
+  std::vector<TimedPose> waypoints;
+  for (const MountWaypointConfig& w : trajectory) {
+    waypoints.push_back({.t_s = w.t_s, .X_WS = w.pose.ToIsometry()});
+  }
+  return MountTrajectory(std::move(waypoints));
 }
 
 void TrackerSpec::Serialize(Archive& a) {

@@ -12,6 +12,7 @@
 #include "render/camera_config.h"
 #include "sensors/sim/hdl64e.h"
 #include "sensors/sim/lda.h"
+#include "sensors/stream/mount_trajectory.h"
 #include "sim/body_shape.h"
 #include "sim/crowd_config.h"
 #include "sim/gait.h"
@@ -28,6 +29,15 @@ struct EvaluationConfig {
   void Serialize(Archive& a) { a.Visit("rate_hz", &rate_hz, AboveUpTo(0, 1000)); }
 };
 
+/// One waypoint of a sensor's `trajectory:`, the pose of a moving mount at t_s:
+/// `- {t_s: 0, position_m: [x, y, z], yaw_deg: 90}` (PoseConfig's keys beside
+/// t_s; t_s and position_m required, the angles default to 0).
+struct MountWaypointConfig {
+  double t_s{0.0};
+  PoseConfig pose;
+  void Serialize(Archive& a);
+};
+
 /// One entry of `sensors:`: a named sensor of a type at a pose (X_WS), with the
 /// keys of its type's model beside them (docs/sensors.md, docs/camera.md): an
 /// `lda` entry takes LdaConfig's keys, an `hdl64e` entry Hdl64eConfig's, a
@@ -37,6 +47,10 @@ struct SensorSpec {
   std::string type{"lda"};
   /// X_WS. Absent for a camera with a `tsai:` block, whose calibration has it.
   PoseConfig pose;
+  /// Laser sensors instead of `pose`: a mount moving through these waypoints,
+  /// at least two, times strictly increasing (MountTrajectory: position linear,
+  /// orientation by slerp, held at the ends). Empty: static at `pose`.
+  std::vector<MountWaypointConfig> trajectory;
   /// Laser sensors: writes the sensor's stream into the run folder
   /// (docs/formats.md); false still simulates it for gt.csv's visibility and the
   /// trackers. An LD-A's scan log takes about 320 MB per minute, an HDL-64E's
@@ -46,6 +60,8 @@ struct SensorSpec {
   Hdl64eConfig hdl64e;  ///< Read and written when type is hdl64e.
   CameraConfig camera;  ///< Read and written when type is camera.
   void Serialize(Archive& a);
+  /// `trajectory` as the sensors use it (empty when static).
+  MountTrajectory Trajectory() const;
 };
 
 /// The `tracker:` key: which tracker runs on the simulated streams during

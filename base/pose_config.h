@@ -19,6 +19,9 @@ struct PoseConfig {
 
   /// X_WB as an isometry.
   Eigen::Isometry3d ToIsometry() const;
+  /// The pose of a rigid X_WB (pitch in [-90, 90]; at +-90 degrees, gimbal
+  /// lock, roll and yaw share the rotation and come out as atan2 gives them).
+  static PoseConfig FromIsometry(const Eigen::Isometry3d& X_WB);
 
   void Serialize(Archive& a) {
     a.Visit("position_m", &position_m);

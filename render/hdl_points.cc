@@ -8,10 +8,12 @@ namespace footfall {
 void AppendHdlPoints(const std::filesystem::path& pcap_file,
                      const std::filesystem::path& labels_file,
                      const std::filesystem::path& calibration_yaml, const Eigen::Isometry3d& X_WS,
-                     std::vector<LaserPoint>* out) {
+                     const MountTrajectory& trajectory, std::vector<LaserPoint>* out) {
   const VelodyneCalibration calibration = ReadVelodyneCalibration(calibration_yaml);
   ReadVelodynePcap(
-      pcap_file, calibration, {.labels_file = labels_file, .X_WS = X_WS}, [&](LaserSweep&& sweep) {
+      pcap_file, calibration,
+      {.labels_file = labels_file, .X_WS = X_WS, .trajectory = trajectory},
+      [&](LaserSweep&& sweep) {
         const std::size_t lasers = static_cast<std::size_t>(sweep.num_lasers);
         for (std::size_t i = 0; i < sweep.returns.size(); ++i) {
           if ((i / lasers) % kHdlColumnStride != 0) continue;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "render/run_pictures.h"
+#include "sensors/stream/mount_trajectory.h"
 
 namespace footfall {
 
@@ -21,12 +22,13 @@ namespace footfall {
 ///     a few tens of metres does not resolve, at half the memory (a kept point
 ///     is 32 bytes; a 5-minute capture at 10 Hz keeps about 30 million).
 /// Labels are kUnknown when `labels_file` is empty.
-/// @param X_WS the sensor's pose in the scenario.
+/// @param X_WS the sensor's pose in the scenario, or
+/// @param trajectory its moving mount's (then X_WS is unused).
 /// @throws InputError naming the file for an unreadable capture or calibration.
 void AppendHdlPoints(const std::filesystem::path& pcap_file,
                      const std::filesystem::path& labels_file,
                      const std::filesystem::path& calibration_yaml, const Eigen::Isometry3d& X_WS,
-                     std::vector<LaserPoint>* out);
+                     const MountTrajectory& trajectory, std::vector<LaserPoint>* out);
 
 inline constexpr double kHdlMinHeightM = 0.25;
 inline constexpr double kHdlMaxHeightM = 2.0;

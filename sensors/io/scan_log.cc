@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <sstream>
 
 #include "base/atomic_file.h"
@@ -22,13 +21,6 @@ constexpr const char* kColumns[] = {
     "x_w_m",     "y_w_m",      "z_w_m",      "label_kind", "label_id",      "sensor_x_m",
     "sensor_y_m", "sensor_z_m", "sensor_roll_deg", "sensor_pitch_deg", "sensor_yaw_deg"};
 constexpr int kNumColumns = sizeof(kColumns) / sizeof(kColumns[0]);
-
-// z-y'-x'' angles of a rotation, degrees (the PoseConfig convention).
-Eigen::Vector3d RollPitchYawDeg(const Eigen::Matrix3d& R) {
-  const double k = 180.0 / std::numbers::pi;
-  return {std::atan2(R(2, 1), R(2, 2)) * k, std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) * k,
-          std::atan2(R(1, 0), R(0, 0)) * k};
-}
 
 HitKind KindFromName(const std::string& name, bool* ok) {
   for (HitKind k : {HitKind::kNothing, HitKind::kStatic, HitKind::kPerson, HitKind::kVehicle,
@@ -60,11 +52,10 @@ ScanLogWriter::~ScanLogWriter() = default;
 
 void ScanLogWriter::Write(const LaserScan& scan) {
   std::ostream& s = impl_->file.stream();
-  const Eigen::Vector3d rpy = RollPitchYawDeg(scan.X_WS.linear());
-  const Eigen::Vector3d& t = scan.X_WS.translation();
-  const std::string pose = ShortestText(t.x()) + "," + ShortestText(t.y()) + "," +
-                           ShortestText(t.z()) + "," + ShortestText(rpy.x()) + "," +
-                           ShortestText(rpy.y()) + "," + ShortestText(rpy.z());
+  const PoseConfig X = PoseConfig::FromIsometry(scan.X_WS);
+  const std::string pose = ShortestText(X.position_m.x()) + "," + ShortestText(X.position_m.y()) +
+                           "," + ShortestText(X.position_m.z()) + "," + ShortestText(X.roll_deg) +
+                           "," + ShortestText(X.pitch_deg) + "," + ShortestText(X.yaw_deg);
   for (const LaserReturn& r : scan.returns) {
     s << scan.sensor_id << ',' << scan.sensor_name << ',' << scan.index << ','
       << ShortestText(r.t_s) << ',' << r.beam << ',' << ShortestText(r.azimuth_deg) << ','

@@ -276,6 +276,9 @@ void ReadVelodynePcap(const std::filesystem::path& pcap_file,
                       const VelodyneCalibration& calibration,
                       const VelodynePcapReadOptions& options,
                       const std::function<void(LaserSweep&&)>& on_sweep) {
+  const auto PoseAt = [&](double t_s) {
+    return options.trajectory.empty() ? options.X_WS : options.trajectory.PoseAt(t_s);
+  };
   const int lasers = calibration.num_lasers();
   if (lasers != 64 && lasers != 32) {
     throw InputError(pcap_file.string() + ": the calibration has " + std::to_string(lasers) +
@@ -343,7 +346,6 @@ void ReadVelodynePcap(const std::filesystem::path& pcap_file,
         sweep.emplace();
         sweep->sensor_id = options.sensor_id;
         sweep->index = sweeps++;
-        sweep->X_WS = options.X_WS;
         sweep->num_lasers = lasers;
       }
       last_rotation = rotation;
@@ -383,9 +385,12 @@ void ReadVelodynePcap(const std::filesystem::path& pcap_file,
           r.range_m = raw * calibration.distance_resolution_m +
                       calibration.lasers[laser].dist_correction_m;
           r.p_S = calibration.PointAt(laser, r.azimuth_deg, r.range_m);
-          r.p_W = options.X_WS * r.p_S;
+          r.p_W = PoseAt(r.t_s) * r.p_S;
         }
-        if (current.returns.empty()) current.t_start_s = r.t_s;
+        if (current.returns.empty()) {
+          current.t_start_s = r.t_s;
+          current.X_WS = PoseAt(r.t_s);
+        }
         current.t_end_s = std::max(current.t_end_s, r.t_s);
         current.returns.push_back(r);
       }

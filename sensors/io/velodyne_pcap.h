@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sensors/stream/laser_return.h"
+#include "sensors/stream/mount_trajectory.h"
 #include "sensors/stream/velodyne_calibration.h"
 
 namespace footfall {
@@ -97,6 +98,10 @@ struct VelodynePcapReadOptions {
   int sensor_id{0};
   /// The sensor's pose, for p_W.
   Eigen::Isometry3d X_WS{Eigen::Isometry3d::Identity()};
+  /// A moving mount (a run's trajectory_NAME.csv, on the capture's clock):
+  /// when given, X_WS is unused, each return's p_W is placed with the pose at
+  /// its own time and each sweep's X_WS is the pose at its first firing.
+  MountTrajectory trajectory{};
 };
 
 /// Reads every data packet (UDP port 2368, 1206-byte payload; other packets,

@@ -72,7 +72,10 @@ LaserSimulator::LaserSimulator(const SceneConfig& scene, std::vector<LaserSensor
       unit->max_distance_m = hdl.max_range_m;
     }
     units_.push_back(std::move(unit));
-    scratch_coverage_.emplace_back(sensors_[i].X_WS.translation().head<2>(),
+    FOOTFALL_CHECK(sensors_[i].trajectory.empty() ||
+                   sensors_[i].X_WS.matrix() == Eigen::Matrix4d::Identity());
+    // Centred afresh for every window (GatherFirings).
+    scratch_coverage_.emplace_back(sensors_[i].PoseAt(0.0).translation().head<2>(),
                                    options_.motion_step_s);
   }
   const int threads =
@@ -115,9 +118,9 @@ void LaserSimulator::AppendColumn(Unit& u, const LaserSensor& sensor, LaserOutpu
     u.sweep->sensor_id = u.id;
     u.sweep->sensor_name = sensor.name;
     u.sweep->index = sweep;
-    u.sweep->X_WS = sensor.X_WS;
     u.sweep->num_lasers = m.num_lasers();
     u.sweep->t_start_s = u.column_returns[0].t_s;
+    u.sweep->X_WS = sensor.PoseAt(u.sweep->t_start_s);
     // One revolution's returns, with a column to spare: no reallocation.
     const double columns = 1.0 / (m.config().rotation_rate_hz * m.column_period_s());
     u.sweep->returns.reserve(static_cast<std::size_t>((std::ceil(columns) + 1) * m.num_lasers()));
@@ -140,12 +143,18 @@ void LaserSimulator::AppendColumn(Unit& u, const LaserSensor& sensor, LaserOutpu
 // by sensor and then in firing order, and scratch_coverage_ with where and when
 // each sensor's rays look (so that the scene poses only what they can meet).
 // The blocks cut each sensor's window at times, so that together they hold
-// its firings in order, and their coverages merge into the sensor's.
+// its firings in order, and their coverages merge into the sensor's. Each
+// ray is binned from the pose at its own time, about the mount's position in
+// the middle of the window (which keeps a moving mount's spread smallest).
 void LaserSimulator::GatherFirings(double t_begin_s, double t_end_s) {
   scratch_firings_.clear();
   scratch_unit_of_.clear();
   if (units_.empty()) return;
   const auto per_unit = blocks_.size() / units_.size();
+  std::vector<Eigen::Vector2d> centres;  // by sensor
+  for (const LaserSensor& sensor : sensors_) {
+    centres.push_back(sensor.PoseAt(0.5 * (t_begin_s + t_end_s)).translation().head<2>());
+  }
   tbb::parallel_for(std::size_t{0}, blocks_.size(), [&](std::size_t b) {
     Block& block = *blocks_[b];
     const Unit& u = *units_[static_cast<std::size_t>(block.unit)];
@@ -160,11 +169,12 @@ void LaserSimulator::GatherFirings(double t_begin_s, double t_end_s) {
     } else {
       u.hdl->FiringsIn(t0_s, t1_s, &block.firings);
     }
-    block.coverage.Clear();
-    const Eigen::Isometry3d& X_WS = sensors_[u.id].X_WS;
+    block.coverage.Clear(centres[static_cast<std::size_t>(u.id)]);
+    const LaserSensor& sensor = sensors_[static_cast<std::size_t>(u.id)];
     const BeamDivergence* beam = u.hdl ? u.hdl->divergence() : nullptr;
     BeamDivergence::Directions subrays;
     for (const Firing& f : block.firings) {
+      const Eigen::Isometry3d X_WS = sensor.PoseAt(f.t_s);
       const Eigen::Vector3d origin_W = X_WS * f.origin_S;
       const Eigen::Vector3d direction_W = X_WS.linear() * f.direction_S;
       if (!beam) {
@@ -190,7 +200,9 @@ void LaserSimulator::GatherFirings(double t_begin_s, double t_end_s) {
     std::copy(block.firings.begin(), block.firings.end(), scratch_firings_.begin() + block.offset);
     std::fill_n(scratch_unit_of_.begin() + block.offset, block.firings.size(), block.unit);
   });
-  for (RayCoverage& c : scratch_coverage_) c.Clear();
+  for (std::size_t i = 0; i < scratch_coverage_.size(); ++i) {
+    scratch_coverage_[i].Clear(centres[i]);
+  }
   for (const auto& block : blocks_) scratch_coverage_[block->unit].Merge(block->coverage);
 }
 
@@ -213,7 +225,7 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
                         for (std::size_t i = range.begin(); i != range.end(); ++i) {
                           const Firing& f = firings[i];
                           const Unit& u = *units_[static_cast<std::size_t>(unit_of[i])];
-                          const Eigen::Isometry3d& X_WS = sensors_[u.id].X_WS;
+                          const Eigen::Isometry3d X_WS = sensors_[u.id].PoseAt(f.t_s);
                           SceneRay ray;
                           ray.origin_W = X_WS * f.origin_S;
                           ray.direction_W = X_WS.linear() * f.direction_S;
@@ -246,7 +258,7 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
         u.scan->sensor_id = u.id;
         u.scan->sensor_name = sensor.name;
         u.scan->index = scan;
-        u.scan->X_WS = sensor.X_WS;
+        u.scan->X_WS = sensor.PoseAt(f.t_s);
         u.scan->angle_min_deg = c.angle_min_deg();
         u.scan->angle_increment_deg = c.angle_increment_deg();
         u.scan->returns.reserve(c.num_beams);

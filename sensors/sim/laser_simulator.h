@@ -12,18 +12,27 @@
 #include "sensors/sim/laser_scene.h"
 #include "sensors/sim/lda.h"
 #include "sensors/stream/laser_return.h"
+#include "sensors/stream/mount_trajectory.h"
 #include "sim/scene.h"
 #include "sim/world.h"
 
 namespace footfall {
 
 /// One simulated laser sensor of a scenario: an entry of `sensors:` of type
-/// `lda` or `hdl64e`, its pose X_WS (world from sensor; static) and its model's
-/// keys. Its id in the returns is its index in the list given to LaserSimulator.
+/// `lda` or `hdl64e`, its pose (world from sensor) and its model's keys. Its id
+/// in the returns is its index in the list given to LaserSimulator.
 struct LaserSensor {
   std::string name;
+  /// The pose of a static mount. @pre identity when `trajectory` is given.
   Eigen::Isometry3d X_WS{Eigen::Isometry3d::Identity()};
   std::variant<LdaConfig, Hdl64eConfig> config;
+  /// A moving mount (on a vehicle): X_WS(t). Empty: static at X_WS.
+  MountTrajectory trajectory{};
+
+  /// The sensor's pose at t_s, whichever the mount.
+  Eigen::Isometry3d PoseAt(double t_s) const {
+    return trajectory.empty() ? X_WS : trajectory.PoseAt(t_s);
+  }
 };
 
 struct LaserSimulatorOptions {
@@ -58,7 +67,11 @@ struct LaserOutput {
 ///
 /// Each call casts every firing of every sensor with time in [t_begin_s,
 /// t_end_s) against the world as it is at that firing's own time (LaserScene),
-/// and returns the scans and sweeps whose last firing lies in the interval;
+/// from the sensor's pose at that time (a moving mount's sweep shows the
+/// distortion a real one does: an HDL-64E at 10 Hz on a vehicle at 10 m/s
+/// moves 1 m in a revolution; p_S is in the sensor frame at the firing's time,
+/// p_W in the world; a frame's X_WS is the pose at its first firing), and
+/// returns the scans and sweeps whose last firing lies in the interval;
 /// firings of an unfinished scan or sweep wait inside for the next call (a
 /// scan or sweep still unfinished when the run ends is never returned, as a
 /// real driver drops a partial revolution).

@@ -40,7 +40,8 @@ int RayCoverage::BinOf(double azimuth_rad) const {
   return std::min(kNumBins - 1, static_cast<int>(fraction * kNumBins));
 }
 
-void RayCoverage::Clear() {
+void RayCoverage::Clear(const Eigen::Vector2d& origin_W) {
+  origin_W_ = origin_W;
   spread_m_ = 0.0;
   for (std::vector<TimeInterval>& bin : bins_) bin.clear();
   std::fill(slopes_.begin(), slopes_.end(), Slopes{});

@@ -30,7 +30,11 @@ using TimeInterval = std::pair<double, double>;
 /// its azimuth within asin((r + spread) / |c - o|) of the direction from o to
 /// c, so the times of the bins of that angular interval contain every ray that
 /// can meet the object. Conservative by construction: the vertical and the
-/// rays' reach are ignored, bins touched at all count whole.
+/// rays' reach are ignored, bins touched at all count whole. `spread` is the
+/// farthest horizontal origin of the rays actually added, so the bound holds
+/// for any origins, also those of a sensor on a moving mount: centred (Clear)
+/// at the mount's position in the middle of the window, its spread is the
+/// lasers' offsets plus half the distance travelled in the window.
 class RayCoverage {
  public:
   /// 0.5 degree bins: finer than any object's angular width within 100 m.
@@ -40,8 +44,9 @@ class RayCoverage {
   /// @param join_s see above. @pre join_s >= 0.
   RayCoverage(const Eigen::Vector2d& origin_W, double join_s);
 
-  /// Forgets every ray (keeping the memory, for the next window's).
-  void Clear();
+  /// Forgets every ray (keeping the memory, for the next window's) and takes
+  /// `origin_W` as the reference point of the rays to come.
+  void Clear(const Eigen::Vector2d& origin_W);
   /// Adds the rays of `later`, a coverage of the same sensor whose rays all
   /// came after this one's: the result is as if they had been added here.
   /// @pre the same origin and join_s.

@@ -61,7 +61,10 @@ struct LaserScan {
   std::int64_t index{0};      ///< Scan number since the start, 0-based.
   double t_start_s{0.0};      ///< Firing time of beam 0.
   double t_end_s{0.0};        ///< Firing time of the last beam.
-  Eigen::Isometry3d X_WS{Eigen::Isometry3d::Identity()};  ///< Sensor pose during the scan.
+  /// Sensor pose at beam 0's firing (t_start_s). A sensor on a moving mount
+  /// (MountTrajectory) moves during the scan: each return's p_W was placed with
+  /// the pose at its own firing time, which this one is only for the first.
+  Eigen::Isometry3d X_WS{Eigen::Isometry3d::Identity()};
   double angle_min_deg{0.0};
   double angle_increment_deg{0.0};
   std::vector<LaserReturn> returns;
@@ -80,6 +83,8 @@ struct LaserSweep {
   std::int64_t index{0};  ///< Revolution number since the start, 0-based.
   double t_start_s{0.0};  ///< Firing time of the first column's first laser.
   double t_end_s{0.0};    ///< Firing time of the last firing.
+  /// Sensor pose at the first firing (t_start_s); as LaserScan::X_WS, a moving
+  /// mount's returns each have p_W from the pose at their own time.
   Eigen::Isometry3d X_WS{Eigen::Isometry3d::Identity()};
   int num_lasers{0};
   std::vector<LaserReturn> returns;

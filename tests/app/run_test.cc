@@ -77,6 +77,34 @@ TEST_F(RunTest, LaserSensorsWriteTheirStreamsAndTheVisibilityColumns) {
   EXPECT_EQ(last_frame_rows, 2);
 }
 
+// The same LD-A backing away south at 1 m/s (a moving mount): its scan log's
+// pose columns follow the mount (each scan's pose at its first beam) and the
+// run folder holds the trajectory beside it.
+TEST_F(RunTest, AMovingSensorWritesItsTrajectoryBesideItsStream) {
+  Scenario s = LoadScenario("scenarios/ci_close_crossing/scenario.yaml", {"duration_s=2"});
+  const auto waypoint = [](double t_s, double y_m) {
+    return MountWaypointConfig{.t_s = t_s,
+                               .pose = {.position_m = {0, y_m, 0.16}, .yaw_deg = 90}};
+  };
+  s.sensors[0].pose = {};
+  s.sensors[0].trajectory = {waypoint(0, -5), waypoint(10, -15)};
+  RunInto(s, "a");
+  // (The yaw comes back from the rotation matrix within rounding.)
+  const std::string trajectory = Read(root_ / "a" / "trajectory_floor_scanner.csv");
+  EXPECT_THAT(trajectory, ::testing::StartsWith("t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n"
+                                                "0,0,-5,0.16,0,-0,"));
+  EXPECT_THAT(trajectory, HasSubstr("\n10,0,-15,0.16,0,-0,"));
+  EXPECT_EQ(std::count(trajectory.begin(), trajectory.end(), '\n'), 3);
+  const std::vector<LaserScan> scans = ReadScanLog(root_ / "a" / "lda_floor_scanner.csv");
+  ASSERT_EQ(scans.size(), 60u);
+  for (const LaserScan& scan : scans) {
+    EXPECT_NEAR(scan.X_WS.translation().y(), -5.0 - scan.t_start_s, 1e-9) << scan.index;
+  }
+  // The written scenario runs again: a trajectory and no pose.
+  EXPECT_THAT(Read(root_ / "a" / "scenario.yaml"), HasSubstr("trajectory"));
+  EXPECT_NO_THROW(LoadScenario(root_ / "a" / "scenario.yaml"));
+}
+
 TEST_F(RunTest, UnrecordedSensorsOnlyCount) {
   Scenario s = LoadScenario("scenarios/ci_close_crossing/scenario.yaml",
                             {"duration_s=2", "sensors.0.record=false"});

@@ -68,7 +68,7 @@ TEST(HdlPointsTest, KeepsTheHeightBandOfEveryOtherColumnWithLabels) {
   ASSERT_GT(c.in_band_W.size(), 6u * 5);
   ASSERT_LT(c.in_band_W.size(), 6u * 40);
   std::vector<LaserPoint> points;
-  AppendHdlPoints(c.pcap, c.labels, c.yaml, c.X_WS, &points);
+  AppendHdlPoints(c.pcap, c.labels, c.yaml, c.X_WS, {}, &points);
   ASSERT_EQ(points.size(), c.in_band_W.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     EXPECT_EQ(points[i].kind, HitKind::kPerson) << i;  // static ones were out of the band
@@ -81,7 +81,7 @@ TEST(HdlPointsTest, KeepsTheHeightBandOfEveryOtherColumnWithLabels) {
   }
   // Without the label file the same points, unlabelled.
   std::vector<LaserPoint> unlabelled;
-  AppendHdlPoints(c.pcap, {}, c.yaml, c.X_WS, &unlabelled);
+  AppendHdlPoints(c.pcap, {}, c.yaml, c.X_WS, {}, &unlabelled);
   ASSERT_EQ(unlabelled.size(), points.size());
   EXPECT_EQ(unlabelled[0].kind, HitKind::kUnknown);
 }
@@ -92,7 +92,7 @@ TEST(HdlPointsTest, BirdsEyeVideoDrawsThem) {
   RunPictureInputs in;
   in.duration_s = 1.5;
   in.roi = {{-12, -12}, {12, -12}, {12, 12}, {-12, 12}};
-  AppendHdlPoints(c.pcap, c.labels, c.yaml, c.X_WS, &in.laser);
+  AppendHdlPoints(c.pcap, c.labels, c.yaml, c.X_WS, {}, &in.laser);
   WriteBirdsEyeVideo(dir / "birdseye.mp4", in, 10.0);
   cv::VideoCapture video((dir / "birdseye.mp4").string());
   ASSERT_TRUE(video.isOpened());

@@ -7,7 +7,8 @@ file(GLOB sim_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lda_test.cc
 footfall_add_test(sensors_tests SOURCES ${sim_tests} LIBS sensors sensors_io)
 
 file(GLOB io_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/velodyne_*_test.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/scan_log_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/ros_*_test.cc)
+     ${CMAKE_CURRENT_SOURCE_DIR}/scan_log_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/ros_*_test.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/mount_trajectory_test.cc)
 if(io_tests)
   footfall_add_test(sensors_io_tests SOURCES ${io_tests} LIBS sensors_io)
 endif()

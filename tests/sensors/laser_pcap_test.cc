@@ -15,7 +15,9 @@
 namespace footfall {
 namespace {
 
-TEST(LaserPcapTest, WrittenCaptureReadsBackToTheSamePoints) {
+// Writes 0.3 s of `sensor` in a walled yard and reads the capture back, placed
+// in the world by the sensor's pose or trajectory.
+void ExpectCaptureReadsBack(const LaserSensor& sensor, double p_W_tolerance_m) {
   SceneConfig scene;
   for (const auto& [from, to] : std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>{
            {{15, -15}, {15, 15}}, {{-15, -15}, {-15, 15}}, {{-15, 15}, {15, 15}},
@@ -23,8 +25,6 @@ TEST(LaserPcapTest, WrittenCaptureReadsBackToTheSamePoints) {
     scene.walls.push_back({.name = "", .from_m = from, .to_m = to, .height_m = 60});
   }
   scene.boxes.push_back({.name = "", .center_m = {4, 3}, .size_m = {1, 2, 1.5}});
-  LaserSensor sensor{.name = "hdl", .X_WS = PoseConfig{.position_m = {0, 0, 1.8}}.ToIsometry(),
-                     .config = Hdl64eConfig{}};
   World world = testing::EmptyWorld(0.3);
   LaserSimulator lasers(scene, {sensor}, 3, {});
   const VelodyneCalibration& cal = lasers.hdl64e(0)->calibration();
@@ -46,7 +46,8 @@ TEST(LaserPcapTest, WrittenCaptureReadsBackToTheSamePoints) {
   WriteVelodyneCalibrationYaml(cal, yaml);
   const std::vector<LaserSweep> read =
       ReadVelodynePcap(pcap, ReadVelodyneCalibration(yaml),
-                       {.labels_file = labels, .X_WS = sensor.X_WS});
+                       {.labels_file = labels, .X_WS = sensor.X_WS,
+                        .trajectory = sensor.trajectory});
   ASSERT_EQ(read.size(), 2u);  // the rotation wraps once
   EXPECT_EQ(read[0].returns.size(), 64u * read[0].num_columns());
   std::size_t i = 0, hits = 0;
@@ -67,12 +68,33 @@ TEST(LaserPcapTest, WrittenCaptureReadsBackToTheSamePoints) {
       // points agree to rounding (1 nm).
       EXPECT_NEAR(a.range_m, b.range_m, 1e-9);
       EXPECT_NEAR((a.p_S - b.p_S).norm(), 0.0, 1e-9);
-      EXPECT_NEAR((a.p_W - b.p_W).norm(), 0.0, 1e-9);
+      EXPECT_NEAR((a.p_W - b.p_W).norm(), 0.0, p_W_tolerance_m);
     }
   }
   EXPECT_GT(i, 4000u * 64u);
   EXPECT_GT(hits, i * 9 / 10);
   std::filesystem::remove_all(dir);
+}
+
+TEST(LaserPcapTest, WrittenCaptureReadsBackToTheSamePoints) {
+  ExpectCaptureReadsBack({.name = "hdl",
+                          .X_WS = PoseConfig{.position_m = {0, 0, 1.8}}.ToIsometry(),
+                          .config = Hdl64eConfig{}},
+                         1e-9);
+}
+
+// A capture holds sensor-frame points only; read with the mount's trajectory
+// (trajectory_NAME.csv), they land where the simulator placed them, within the
+// packet's whole-microsecond times (10 um at 10 m/s; 1e-4 m allowed).
+TEST(LaserPcapTest, AMovingSensorsCaptureReadWithItsTrajectoryGivesTheSamePoints) {
+  const auto at = [](double x_m, double yaw_deg) {
+    return PoseConfig{.position_m = {x_m, 0, 1.8}, .yaw_deg = yaw_deg}.ToIsometry();
+  };
+  ExpectCaptureReadsBack({.name = "hdl",
+                          .config = Hdl64eConfig{},
+                          .trajectory = MountTrajectory({{.t_s = 0, .X_WS = at(-5, 0)},
+                                                         {.t_s = 1, .X_WS = at(5, 30)}})},
+                         1e-4);
 }
 
 }  // namespace

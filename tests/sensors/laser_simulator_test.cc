@@ -35,40 +35,13 @@ struct Plaza {
   }
 };
 
-// Runs the plaza's crowd up to `from_s` (people arrive), then the lasers over
-// [from_s, from_s + duration_s], handing each output and the world to `check`
-// while the world can still answer for the output's times.
+// The plaza's lasers over [from_s, from_s + duration_s] (testing::RunPlazaCrowd).
 template <class Check>
 void RunPlaza(double from_s, double duration_s, int threads, Check check,
               double hdl_divergence_mrad = 0.0) {
-  Plaza plaza(hdl_divergence_mrad);
-  World world(testing::PlazaConfig(1.5, 30), 4, from_s + duration_s + 1,
-              testing::TestDir("plaza" + std::to_string(threads)));
-  for (int k = 0; k <= static_cast<int>(from_s * 10); ++k) {
-    world.AdvanceTo(k * 0.1);
-    world.ForgetBefore(k * 0.1 - 0.5);
-  }
-  LaserSimulator lasers(plaza.scene, plaza.sensors, 4, {.num_threads = threads});
-  const int steps = static_cast<int>(std::round(duration_s * 10));
-  for (int k = 1; k <= steps; ++k) {
-    const double t0 = from_s + (k - 1) * 0.1, t1 = from_s + k * 0.1;
-    world.AdvanceTo(t1);
-    check(world, lasers, lasers.Simulate(world, t0, t1));
-    // Keep half a second of history: a sweep's first firings are up to 0.1 s old.
-    world.ForgetBefore(t1 - 0.5);
-  }
-}
-
-double DistanceToMesh(const World& world, int id, double t_s, const Eigen::Vector3d& p_W) {
-  const BodyMesh& mesh = world.mesh(id);
-  const std::vector<Eigen::Vector3f> v = mesh.Pose(world.PersonPoseAt(id, t_s));
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& t : mesh.triangles()) {
-    best = std::min(best, testing::PointTriangleDistance(p_W, v[t[0]].cast<double>(),
-                                                         v[t[1]].cast<double>(),
-                                                         v[t[2]].cast<double>()));
-  }
-  return best;
+  const Plaza plaza(hdl_divergence_mrad);
+  testing::RunPlazaCrowd(plaza.scene, plaza.sensors, from_s, duration_s, threads,
+                         "plaza" + std::to_string(threads), check);
 }
 
 std::vector<const LaserReturn*> AllReturns(const LaserOutput& out) {
@@ -94,7 +67,7 @@ TEST(LaserSimulatorTest, EveryPersonReturnLiesOnThePersonAtItsOwnTime) {
   RunPlaza(20.0, 1.0, 0, [&](const World& world, const LaserSimulator&, const LaserOutput& out) {
     for (const LaserReturn* r : AllReturns(out)) {
       if (!r->has_return || r->label.kind != HitKind::kPerson) continue;
-      const double d = DistanceToMesh(world, r->label.id, r->t_s, r->p_W);
+      const double d = testing::DistanceToPerson(world, r->label.id, r->t_s, r->p_W);
       worst_m = std::max(worst_m, d);
       EXPECT_LT(d, 0.005) << "person " << r->label.id << " at t = " << r->t_s;
       ++checked;
@@ -103,7 +76,7 @@ TEST(LaserSimulatorTest, EveryPersonReturnLiesOnThePersonAtItsOwnTime) {
       const std::vector<int> ids = world.PersonsAt(r->t_s - 0.05);
       if (std::binary_search(ids.begin(), ids.end(), r->label.id)) {
         ++off_checked;
-        off_by_cm += DistanceToMesh(world, r->label.id, r->t_s - 0.05, r->p_W) > 0.01;
+        off_by_cm += testing::DistanceToPerson(world, r->label.id, r->t_s - 0.05, r->p_W) > 0.01;
       }
     }
   });
@@ -174,18 +147,7 @@ std::vector<LaserReturn> PlazaReturns(int threads, double hdl_divergence_mrad) {
 void ExpectSameWhateverTheThreads(double hdl_divergence_mrad) {
   const std::vector<LaserReturn> one = PlazaReturns(1, hdl_divergence_mrad);
   const std::vector<LaserReturn> two = PlazaReturns(2, hdl_divergence_mrad);
-  ASSERT_EQ(one.size(), two.size());
-  ASSERT_GT(one.size(), 100000u);
-  std::size_t people = 0;
-  for (std::size_t i = 0; i < one.size(); ++i) {
-    const LaserReturn& a = one[i];
-    const LaserReturn& b = two[i];
-    ASSERT_TRUE(a.t_s == b.t_s && a.range_m == b.range_m && a.p_W == b.p_W &&
-                a.intensity == b.intensity && a.label == b.label && a.has_return == b.has_return)
-        << "firing " << i;
-    people += a.label.kind == HitKind::kPerson;
-  }
-  EXPECT_GT(people, 100u);
+  testing::ExpectSameReturns(one, two);
 }
 
 TEST(LaserSimulatorTest, OutputDoesNotDependOnThreads) { ExpectSameWhateverTheThreads(0.0); }

@@ -7,6 +7,7 @@
 // BM_Hdl64eFull is the whole model (exact per-ray time with the bodies posed
 // every 2.5 ms, labels, noise, intensity); BM_Hdl64ePlain casts the same rays
 // with rtcIntersect1 on the static scene only, nothing else, in the same run.
+// BM_Hdl64eMoving is the whole model on a moving mount (MountTrajectory).
 // BM_Hdl64eDivergent is the whole model with beam divergence on (3 mrad, 7
 // sub-rays per firing); its rays_per_s counts firings, as the others' do.
 //
@@ -95,6 +96,21 @@ void RunModel(benchmark::State& state, const LaserSensor& sensor) {
 }
 
 void BM_Hdl64eFull(benchmark::State& state) { RunModel(state, Hdl()); }
+// The same sensor on a vehicle shuttling through the crowd at 10 m/s between
+// x = 0 and 20 m, its yaw swinging by 10 degrees on every leg, so that every
+// firing takes a slerp (the worst case of MountTrajectory::PoseAt).
+void BM_Hdl64eMoving(benchmark::State& state) {
+  LaserSensor sensor = Hdl();
+  std::vector<TimedPose> path;
+  for (int leg = 0; leg <= 600; ++leg) {
+    const PoseConfig pose{.position_m = {leg % 2 ? 20.0 : 0.0, 10, 1.8},
+                          .yaw_deg = leg % 2 ? 10.0 : 0.0};
+    path.push_back({.t_s = kWarmUpS + 2.0 * leg, .X_WS = pose.ToIsometry()});
+  }
+  sensor.X_WS = Eigen::Isometry3d::Identity();
+  sensor.trajectory = MountTrajectory(std::move(path));
+  RunModel(state, sensor);
+}
 void BM_Hdl64eDivergent(benchmark::State& state) {
   LaserSensor sensor = Hdl();
   std::get<Hdl64eConfig>(sensor.config).beam_divergence_mrad = 3.0;
@@ -169,6 +185,7 @@ void BM_Hdl64ePlain(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Hdl64eFull)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Hdl64eMoving)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hdl64eDivergent)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hdl64ePlain)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LdaFull)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);

@@ -102,7 +102,7 @@ TEST(RayCoverageTest, MergingTheHalvesOfARunGivesTheWhole) {
 
 TEST(RayCoverageTest, ClearForgetsEveryRay) {
   RayCoverage c = TwoTurns();
-  c.Clear();
+  c.Clear({0.0, 0.0});
   std::vector<TimeInterval> intervals;
   c.Intervals({0.3, 0.0}, 1.0, &intervals);
   EXPECT_TRUE(intervals.empty());

@@ -6,12 +6,15 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
+#include <gtest/gtest.h>
 
 #include "base/archive.h"
 #include "sensors/sim/laser_simulator.h"
@@ -61,6 +64,31 @@ void Drive(World& world, LaserSimulator& lasers, double until_s, double step_s,
   }
 }
 
+/// Runs the plaza's crowd (PlazaConfig(1.5, 30), seed 4) up to `from_s`
+/// (people arrive), then `sensors` (master seed 4) over [from_s, from_s +
+/// duration_s] in 0.1 s intervals, handing each output, the simulator and the
+/// world to `check(world, lasers, output)` while the world can still answer
+/// for the output's times.
+template <class Check>
+void RunPlazaCrowd(const SceneConfig& scene, const std::vector<LaserSensor>& sensors,
+                   double from_s, double duration_s, int threads, const std::string& dir_name,
+                   Check check) {
+  World world(PlazaConfig(1.5, 30), 4, from_s + duration_s + 1, TestDir(dir_name));
+  for (int k = 0; k <= static_cast<int>(from_s * 10); ++k) {
+    world.AdvanceTo(k * 0.1);
+    world.ForgetBefore(k * 0.1 - 0.5);
+  }
+  LaserSimulator lasers(scene, sensors, 4, {.num_threads = threads});
+  const int steps = static_cast<int>(std::round(duration_s * 10));
+  for (int k = 1; k <= steps; ++k) {
+    const double t0 = from_s + (k - 1) * 0.1, t1 = from_s + k * 0.1;
+    world.AdvanceTo(t1);
+    check(world, lasers, lasers.Simulate(world, t0, t1));
+    // Keep half a second of history: a sweep's first firings are up to 0.1 s old.
+    world.ForgetBefore(t1 - 0.5);
+  }
+}
+
 /// Distance from p to the triangle abc (Ericson, "Real-Time Collision
 /// Detection", 5.1.5: closest point by Voronoi regions).
 inline double PointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
@@ -102,6 +130,37 @@ inline double RayTriangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
   if (v < 0 || u + v > 1) return std::numeric_limits<double>::infinity();
   const double t = e2.dot(q) / det;
   return t > 0 ? t : std::numeric_limits<double>::infinity();
+}
+
+/// Distance from p_W to person `id`'s mesh posed at t_s.
+inline double DistanceToPerson(const World& world, int id, double t_s,
+                               const Eigen::Vector3d& p_W) {
+  const BodyMesh& mesh = world.mesh(id);
+  const std::vector<Eigen::Vector3f> v = mesh.Pose(world.PersonPoseAt(id, t_s));
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& t : mesh.triangles()) {
+    best = std::min(best, PointTriangleDistance(p_W, v[t[0]].cast<double>(),
+                                                v[t[1]].cast<double>(), v[t[2]].cast<double>()));
+  }
+  return best;
+}
+
+/// Two runs' returns are the same bit for bit (firing by firing), over 100 000
+/// of them with over 100 on people.
+inline void ExpectSameReturns(const std::vector<LaserReturn>& one,
+                              const std::vector<LaserReturn>& two) {
+  ASSERT_EQ(one.size(), two.size());
+  ASSERT_GT(one.size(), 100000u);
+  std::size_t people = 0;
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    const LaserReturn& a = one[i];
+    const LaserReturn& b = two[i];
+    ASSERT_TRUE(a.t_s == b.t_s && a.range_m == b.range_m && a.p_S == b.p_S && a.p_W == b.p_W &&
+                a.intensity == b.intensity && a.label == b.label && a.has_return == b.has_return)
+        << "firing " << i;
+    people += a.label.kind == HitKind::kPerson;
+  }
+  EXPECT_GT(people, 100u);
 }
 
 /// Mean and standard deviation.
