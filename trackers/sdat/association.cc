@@ -169,11 +169,13 @@ std::vector<Link> SemiGlobalCandidates(int c, const std::vector<OpenTrajectory>&
     if (config.gap_drop_last_tracklet && before_last != nullptr && n >= 3 &&
         before_last->window + 1 == last.window && last.t_begin_s == x.t_s[n - 2] &&
         gap_in_reach(before_last->window)) {
-      SdatTrajectory trimmed = x;
-      trimmed.t_s.pop_back();
-      trimmed.p_W.pop_back();
-      trimmed.tracklets.pop_back();
-      trimmed.last_window = before_last->window;
+      // A gap link reads only an end's last two control points and window.
+      const SdatTrajectory trimmed{.t_s = {x.t_s[n - 3], x.t_s[n - 2]},
+                                   .p_W = {x.p_W[n - 3], x.p_W[n - 2]},
+                                   .tracklets = {},
+                                   .first_window = x.first_window,
+                                   .last_window = before_last->window,
+                                   .energy = x.energy};
       std::vector<SpaceTimePoint> freed = gap_points;
       freed.insert(freed.end(), last.inliers.begin(), last.inliers.end());
       add(i,
