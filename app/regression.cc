@@ -15,12 +15,6 @@ namespace {
 // enough that the review diff of an --update reads at a glance.
 std::string Rounded(double v) { return ShortestText(std::round(v * 1e4) / 1e4); }
 
-std::string Fixed(double v, int decimals) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(decimals) << v;
-  return s.str();
-}
-
 }  // namespace
 
 void RegressionTolerance::Serialize(Archive& a) {
@@ -87,10 +81,10 @@ std::string FormatRegressionTable(const std::vector<RegressionOutcome>& outcomes
       const std::string verdict = has(o.worse) ? "WORSE" : has(o.better) ? "better" : "ok";
       const double change = r.measured - r.expected;
       out << std::left << std::setw(28) << o.expected.Name() << std::setw(13) << r.name
-          << std::setw(11) << Fixed(r.expected, r.decimals) << std::setw(11)
-          << Fixed(r.measured, r.decimals) << std::setw(11)
-          << ((change >= 0 ? "+" : "") + Fixed(change, r.decimals)) << std::setw(11)
-          << Fixed(r.tolerance, r.decimals) << verdict << "\n";
+          << std::setw(11) << FixedText(r.expected, r.decimals) << std::setw(11)
+          << FixedText(r.measured, r.decimals) << std::setw(11)
+          << ((change >= 0 ? "+" : "") + FixedText(change, r.decimals)) << std::setw(11)
+          << FixedText(r.tolerance, r.decimals) << verdict << "\n";
     }
   }
   return out.str();

@@ -1,7 +1,6 @@
 #include "app/run.h"
 
 #include <cmath>
-#include <iomanip>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -13,6 +12,7 @@
 #include "app/progress.h"
 #include "app/run_tracker.h"
 #include "base/atomic_file.h"
+#include "base/number_text.h"
 #include "metrics/detections.h"
 #include "metrics/report.h"
 #include "metrics/score.h"
@@ -63,19 +63,14 @@ std::string ScoreRun(const std::filesystem::path& dir) {
          ScoreText(report.all.identity.idf1, "");
 }
 
-// One decimal below 10 (a run slower than real time shows 0.3, not 0), whole above.
-std::string RealTimeFactorText(double factor) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(factor < 10.0 ? 1 : 0) << factor;
-  return s.str();
-}
-
 }  // namespace
 
 std::string RunSummary::Describe() const {
+  const double rtf = simulated_s / std::max(wall_s, 1e-9);
   std::ostringstream s;
   s << "footfall: simulated " << simulated_s << " s in " << std::round(wall_s * 100) / 100
-    << " s wall (" << RealTimeFactorText(simulated_s / std::max(wall_s, 1e-9)) << "x real time): "
+    << " s wall (" << FixedText(rtf, rtf < 10.0 ? 1 : 0)  // 0.3x, not 0x
+    << "x real time): "
     << persons << " persons (at most " << max_persons_at_once << " at once), " << vehicles
     << " vehicles\n"
     << "footfall: results in " << out_dir.string() << "/: gt.csv (" << gt_rows << " rows, "

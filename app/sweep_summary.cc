@@ -10,6 +10,7 @@
 #include <boost/math/distributions/students_t.hpp>
 
 #include "base/atomic_file.h"
+#include "base/number_text.h"
 #include "render/line_plot.h"
 
 namespace footfall {
@@ -24,16 +25,10 @@ std::optional<double> AsNumber(const std::string& text) {
   return v;
 }
 
-std::string Fixed(double v) {
-  std::ostringstream s;
-  s << std::setprecision(4) << std::fixed << v;
-  return s.str();
-}
-
 std::string StatsText(const MetricStats& m) {
   if (!m.mean) return "-";
-  if (!m.low) return Fixed(*m.mean);
-  return Fixed(*m.mean) + " [" + Fixed(*m.low) + ", " + Fixed(*m.high) + "]";
+  if (!m.low) return FixedText(*m.mean, 4);
+  return FixedText(*m.mean, 4) + " [" + FixedText(*m.low, 4) + ", " + FixedText(*m.high, 4) + "]";
 }
 
 // File names from keys and metrics: dots and other signs become '_'.
