@@ -63,13 +63,18 @@ void BeamDivergence::CastSubrays(const LaserScene& scene, const SceneRay& beam,
   FOOTFALL_CHECK(hits.size() == weights_.size());
   Directions directions;
   SubrayDirections(beam.direction_W, &directions);
-  SceneRay ray = beam;
-  ray.foliage_key = subray_foliage_key;
-  const auto n = static_cast<std::uint64_t>(num_subrays());
-  for (std::uint64_t j = 0; j < n; ++j) {
-    ray.direction_W = directions[j];
-    ray.index = beam.index * n + j;
-    hits[j] = scene.Cast(ray);
+  std::array<SceneRay, kMaxSubrays> rays;
+  const auto n = static_cast<std::size_t>(num_subrays());
+  for (std::size_t j = 0; j < n; ++j) {
+    rays[j] = beam;
+    rays[j].foliage_key = subray_foliage_key;
+    rays[j].direction_W = directions[j];
+    rays[j].index = beam.index * n + j;
+  }
+  // A beam's sub-rays are as coherent as rays get.
+  for (std::size_t first = 0; first < n; first += LaserScene::kPacket) {
+    const std::size_t count = std::min<std::size_t>(LaserScene::kPacket, n - first);
+    scene.CastPacket(std::span(rays).subspan(first, count), hits.subspan(first, count));
   }
 }
 

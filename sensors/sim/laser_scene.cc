@@ -97,6 +97,10 @@ struct CastContext {
   MovingMesh::Ray ray;
 };
 
+// A ray that passes foliage starts again just behind where it entered; each
+// pass moves at least 0.1 mm, so a bounded number of static casts suffices.
+constexpr int kMaxStaticCasts = 64;
+
 const MovingMesh::Topology& BoxTopology() {
   static const MovingMesh::Topology topology = [] {
     TriangleMesh box;
@@ -202,6 +206,60 @@ struct LaserScene::Impl {
     rh->hit.v = 0.0f;
     rh->hit.primID = args->primID;
     rh->hit.geomID = args->geomID;
+  }
+
+  // Goes on from `rh`, the ray's first cast against the static scene, through
+  // the foliage it passes to where it stops.
+  TrueHit StaticHit(const SceneRay& ray, RTCRayHit rh) const {
+    TrueHit hit;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    const auto tfar = static_cast<float>(ray.max_distance_m);
+    FiringRng foliage_rng(ray.foliage_key, ray.index);
+    for (int cast = 1; rh.hit.geomID != RTC_INVALID_GEOMETRY_ID; ++cast) {
+      const double distance_m = rh.ray.tfar;
+      const StaticInfo& info = static_info[rh.hit.geomID];
+      bool stop = true;
+      if (info.foliage) {
+        // Entering when the ray runs against the ellipsoid's outward gradient.
+        const Eigen::Vector3d p = ray.origin_W + distance_m * ray.direction_W;
+        const Eigen::Vector3d gradient =
+            (p - info.crown_centre).cwiseProduct(info.crown_inv_axes2);
+        const bool entering = gradient.dot(ray.direction_W) < 0.0;
+        stop = entering && foliage_rng.Uniform() >= info.transmittance;
+      }
+      if (stop) {
+        hit.hit = true;
+        hit.distance_m = distance_m;
+        hit.cos_incidence =
+            CosIncidence({rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, ray.direction_W);
+        hit.label = info.label;
+        hit.reflectivity = info.reflectivity;
+        break;
+      }
+      if (cast == kMaxStaticCasts) break;
+      rh.ray.tnear = static_cast<float>(distance_m + 1e-4);
+      rh.ray.tfar = tfar;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(static_scene, &context, &rh);
+    }
+    return hit;
+  }
+
+  // Embree's time of a ray: a fraction of the window (STYLE.md, 4: convert at
+  // the boundary); the visits read the exact time from the context.
+  float EmbreeTime(double t_s) const {
+    return static_cast<float>(std::clamp((t_s - t_begin_s) / (t_end_s - t_begin_s), 0.0, 1.0));
+  }
+
+  // `hit` (the static answer) becomes the nearest visit in front of it, if
+  // any: one ray at a time, since the visits' chunks are too small for a
+  // packet's rays to share their way through them (cast as packets, the
+  // HDL-64E's full model ran at 0.99 M rays/s instead of 1.54 M, lasers_bench).
+  void CastVisits(const SceneRay& ray, TrueHit* hit) const;
+
+  static double CosIncidence(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction) {
+    return std::abs(normal.normalized().dot(direction));
   }
 };
 
@@ -374,12 +432,69 @@ RTCRayHit NewRayHit(const SceneRay& ray, float time) {
   return rh;
 }
 
-double CosIncidence(const RTCRayHit& rh, const Eigen::Vector3d& direction) {
-  const Eigen::Vector3d normal(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-  return std::abs(normal.normalized().dot(direction));
+// Lane i of a packet, as NewRayHit would make it of the same ray.
+void SetLane(RTCRayHit16& p, int i, const RTCRayHit& rh) {
+  p.ray.org_x[i] = rh.ray.org_x;
+  p.ray.org_y[i] = rh.ray.org_y;
+  p.ray.org_z[i] = rh.ray.org_z;
+  p.ray.dir_x[i] = rh.ray.dir_x;
+  p.ray.dir_y[i] = rh.ray.dir_y;
+  p.ray.dir_z[i] = rh.ray.dir_z;
+  p.ray.time[i] = rh.ray.time;
+  p.ray.mask[i] = rh.ray.mask;
+  p.ray.id[i] = rh.ray.id;
+  p.ray.flags[i] = rh.ray.flags;
+  p.ray.tnear[i] = rh.ray.tnear;
+  p.ray.tfar[i] = rh.ray.tfar;
+  p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+  p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+}
+
+// What a cast found in lane i, into `rh` (ray and hit as after rtcIntersect1).
+void GetLane(const RTCRayHit16& p, int i, RTCRayHit* rh) {
+  rh->ray.tfar = p.ray.tfar[i];
+  rh->hit.geomID = p.hit.geomID[i];
+  rh->hit.primID = p.hit.primID[i];
+  rh->hit.Ng_x = p.hit.Ng_x[i];
+  rh->hit.Ng_y = p.hit.Ng_y[i];
+  rh->hit.Ng_z = p.hit.Ng_z[i];
+}
+
+// The rays' casts against the static scene as one packet, into `packet`.
+void CastStaticLanes(RTCScene scene, std::span<const SceneRay> rays, RTCRayHit16* packet) {
+  alignas(64) std::array<int, LaserScene::kPacket> valid{};
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    valid[i] = -1;
+    SetLane(*packet, static_cast<int>(i), NewRayHit(rays[i], 0.0f));
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect16(valid.data(), scene, &context, packet);
+}
+
+MovingMesh::Ray VisitRay(const RTCRayHit& rh, double t_s) {
+  return MovingMesh::Ray({rh.ray.org_x, rh.ray.org_y, rh.ray.org_z},
+                         {rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z}, t_s);
 }
 
 }  // namespace
+
+void LaserScene::Impl::CastVisits(const SceneRay& ray, TrueHit* hit) const {
+  RTCRayHit rh = NewRayHit(ray, EmbreeTime(ray.t_s));
+  CastContext context{.embree = {}, .ray = VisitRay(rh, ray.t_s)};
+  rtcInitIntersectContext(&context.embree);
+  if (hit->hit) rh.ray.tfar = static_cast<float>(hit->distance_m);
+  rtcIntersect1(dynamic_scene, &context.embree, &rh);
+  // Absent objects were passed by inside VisitIntersect.
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return;
+  const Visit& v = visits[chunks[rh.hit.primID].visit];
+  hit->hit = true;
+  hit->distance_m = rh.ray.tfar;
+  hit->cos_incidence = CosIncidence({rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, ray.direction_W);
+  hit->label = v.label;
+  hit->reflectivity = v.reflectivity;
+}
 
 // The static scene first, foliage passes and all, then the visits up to where
 // the ray stopped: the two are separate Embree scenes, since most rays meet no
@@ -389,62 +504,30 @@ double CosIncidence(const RTCRayHit& rh, const Eigen::Vector3d& direction) {
 // draw from the ray's stream in order either way.
 TrueHit LaserScene::Cast(const SceneRay& ray) const {
   const Impl& s = *impl_;
-  TrueHit hit;
   RTCIntersectContext static_context;
   rtcInitIntersectContext(&static_context);
   RTCRayHit rh = NewRayHit(ray, 0.0f);
-  const float tfar = rh.ray.tfar;
-  FiringRng foliage_rng(ray.foliage_key, ray.index);
-  // A ray passes foliage by starting again just behind where it entered; each
-  // pass moves at least 0.1 mm, so a bounded number of passes suffices.
-  for (int pass = 0; pass < 64; ++pass) {
-    rh.ray.tfar = tfar;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(s.static_scene, &static_context, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
-    const double distance_m = rh.ray.tfar;
-    const StaticInfo& info = s.static_info[rh.hit.geomID];
-    bool stop = true;
-    if (info.foliage) {
-      // Entering when the ray runs against the ellipsoid's outward gradient.
-      const Eigen::Vector3d p = ray.origin_W + distance_m * ray.direction_W;
-      const Eigen::Vector3d gradient = (p - info.crown_centre).cwiseProduct(info.crown_inv_axes2);
-      const bool entering = gradient.dot(ray.direction_W) < 0.0;
-      stop = entering && foliage_rng.Uniform() >= info.transmittance;
-    }
-    if (stop) {
-      hit.hit = true;
-      hit.distance_m = distance_m;
-      hit.cos_incidence = CosIncidence(rh, ray.direction_W);
-      hit.label = info.label;
-      hit.reflectivity = info.reflectivity;
-      break;
-    }
-    rh.ray.tnear = static_cast<float>(distance_m + 1e-4);
-  }
-  if (s.visits.empty()) return hit;
-
-  // Embree's time is a fraction of the window (STYLE.md, 4: convert at the
-  // boundary); the visits read the exact time from the context.
-  const double window_s = s.t_end_s - s.t_begin_s;
-  RTCRayHit dynamic =
-      NewRayHit(ray, static_cast<float>(std::clamp((ray.t_s - s.t_begin_s) / window_s, 0.0, 1.0)));
-  CastContext context{
-      .embree = {},
-      .ray = MovingMesh::Ray({dynamic.ray.org_x, dynamic.ray.org_y, dynamic.ray.org_z},
-                             {dynamic.ray.dir_x, dynamic.ray.dir_y, dynamic.ray.dir_z}, ray.t_s)};
-  rtcInitIntersectContext(&context.embree);
-  if (hit.hit) dynamic.ray.tfar = rh.ray.tfar;
-  rtcIntersect1(s.dynamic_scene, &context.embree, &dynamic);
-  // Absent objects were passed by inside VisitIntersect.
-  if (dynamic.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
-  const Visit& v = s.visits[s.chunks[dynamic.hit.primID].visit];
-  hit.hit = true;
-  hit.distance_m = dynamic.ray.tfar;
-  hit.cos_incidence = CosIncidence(dynamic, ray.direction_W);
-  hit.label = v.label;
-  hit.reflectivity = v.reflectivity;
+  rtcIntersect1(s.static_scene, &static_context, &rh);
+  TrueHit hit = s.StaticHit(ray, rh);
+  if (!s.visits.empty()) s.CastVisits(ray, &hit);
   return hit;
+}
+
+// Cast of each ray, the first static cast of all of them together as one
+// packet; foliage passes (few rays reach a crown) and the visits one by one.
+void LaserScene::CastPacket(std::span<const SceneRay> rays, std::span<TrueHit> hits) const {
+  FOOTFALL_CHECK(rays.size() == hits.size() && rays.size() <= kPacket);
+  const Impl& s = *impl_;
+  const int n = static_cast<int>(rays.size());
+  alignas(64) RTCRayHit16 packet;
+  CastStaticLanes(s.static_scene, rays, &packet);
+  for (int i = 0; i < n; ++i) {
+    RTCRayHit rh = NewRayHit(rays[i], 0.0f);
+    GetLane(packet, i, &rh);
+    hits[i] = s.StaticHit(rays[i], rh);
+  }
+  if (s.visits.empty()) return;
+  for (int i = 0; i < n; ++i) s.CastVisits(rays[i], &hits[i]);
 }
 
 double LaserScene::CastStatic(const SceneRay& ray) const {
@@ -454,6 +537,18 @@ double LaserScene::CastStatic(const SceneRay& ray) const {
   rtcIntersect1(impl_->static_scene, &context, &rh);
   return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? std::numeric_limits<double>::infinity()
                                                   : rh.ray.tfar;
+}
+
+void LaserScene::CastStaticPacket(std::span<const SceneRay> rays,
+                                  std::span<double> distances_m) const {
+  FOOTFALL_CHECK(rays.size() == distances_m.size() && rays.size() <= kPacket);
+  alignas(64) RTCRayHit16 packet;
+  CastStaticLanes(impl_->static_scene, rays, &packet);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    distances_m[i] = packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID
+                         ? std::numeric_limits<double>::infinity()
+                         : packet.ray.tfar[i];
+  }
 }
 
 int LaserScene::num_static_triangles() const { return impl_->static_triangles; }

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -89,9 +90,24 @@ class LaserScene {
   /// The nearest surface along `ray` at the ray's time, with its label.
   /// @pre Update was called and ray.t_s lies in its window.
   TrueHit Cast(const SceneRay& ray) const;
+
+  /// Rays cast together by CastPacket: Embree's widest packet.
+  static constexpr int kPacket = 16;
+  /// Cast of each of `rays`, their first casts against the static scene made
+  /// as one Embree packet (rtcIntersect16): coherent rays, such as a sensor's
+  /// consecutive firings, traverse it so about 2.8 times as fast as one by one
+  /// (40 M against 14 M rays/s on one core, lasers_bench). The same surfaces,
+  /// labels and foliage draws as Cast, the distances to the rounding of
+  /// Embree's packet kernels (LaserSceneTest); callers form packets the same
+  /// way whatever their thread count, so that outputs stay byte-identical.
+  /// @pre rays.size() == hits.size() <= kPacket; as Cast.
+  void CastPacket(std::span<const SceneRay> rays, std::span<TrueHit> hits) const;
   /// The distance to the nearest static triangle (infinity if none), with
   /// nothing else done: plain Embree casting, the baseline of the benchmarks.
   double CastStatic(const SceneRay& ray) const;
+  /// CastStatic of each of `rays` as one packet (rtcIntersect16), nothing else.
+  /// @pre rays.size() == distances_m.size() <= kPacket.
+  void CastStaticPacket(std::span<const SceneRay> rays, std::span<double> distances_m) const;
 
   int num_static_triangles() const;
   /// People and vehicles in the current window.

@@ -90,15 +90,49 @@ LaserSimulator::LaserSimulator(const SceneConfig& scene, std::vector<LaserSensor
 
 LaserSimulator::~LaserSimulator() = default;
 
-// A divergent HDL-64E beam as its sub-rays' echo; any other as one ray (the
-// undiverged path, unchanged: the same ray, the same foliage stream).
-TrueHit LaserSimulator::CastBeam(const Unit& u, const SceneRay& ray) const {
-  const BeamDivergence* beam = u.hdl ? u.hdl->divergence() : nullptr;
-  if (!beam) return scene_.Cast(ray);
+// A divergent HDL-64E beam as its sub-rays' echo.
+TrueHit LaserSimulator::CastDivergent(const Unit& u, const BeamDivergence& beam,
+                                      const SceneRay& ray) const {
   std::array<TrueHit, BeamDivergence::kMaxSubrays> hits;
-  const auto n = static_cast<std::size_t>(beam->num_subrays());
-  beam->CastSubrays(scene_, ray, u.subray_foliage_key, std::span(hits.data(), n));
-  return beam->Combine(std::span<const TrueHit>(hits.data(), n));
+  const auto n = static_cast<std::size_t>(beam.num_subrays());
+  beam.CastSubrays(scene_, ray, u.subray_foliage_key, std::span(hits.data(), n));
+  return beam.Combine(std::span<const TrueHit>(hits.data(), n));
+}
+
+// Casts and measures firings [begin, end), all of one sensor, as one packet
+// (a divergent beam as its own packet of sub-rays).
+void LaserSimulator::CastFirings(const std::vector<Firing>& firings, const std::vector<int>& unit_of,
+                                 std::size_t begin, std::size_t end,
+                                 std::vector<LaserReturn>& returns) const {
+  const Unit& u = *units_[static_cast<std::size_t>(unit_of[begin])];
+  const LaserSensor& sensor = sensors_[static_cast<std::size_t>(u.id)];
+  const auto n = end - begin;
+  std::array<SceneRay, LaserScene::kPacket> rays;
+  std::array<Eigen::Isometry3d, LaserScene::kPacket> poses;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Firing& f = firings[begin + i];
+    poses[i] = sensor.PoseAt(f.t_s);
+    SceneRay& ray = rays[i];
+    ray.origin_W = poses[i] * f.origin_S;
+    ray.direction_W = poses[i].linear() * f.direction_S;
+    ray.t_s = f.t_s;
+    ray.max_distance_m = u.max_distance_m;
+    ray.foliage_key = u.foliage_key;
+    ray.index = static_cast<std::uint64_t>(f.index);
+  }
+  std::array<TrueHit, LaserScene::kPacket> hits;
+  if (const BeamDivergence* beam = u.hdl ? u.hdl->divergence() : nullptr) {
+    for (std::size_t i = 0; i < n; ++i) hits[i] = CastDivergent(u, *beam, rays[i]);
+  } else {
+    scene_.CastPacket(std::span(rays.data(), n), std::span(hits.data(), n));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Firing& f = firings[begin + i];
+    const FiringRng rng(u.noise_key, static_cast<std::uint64_t>(f.index));
+    LaserReturn r = u.lda ? u.lda->Measure(f, hits[i], rng) : u.hdl->Measure(f, hits[i], rng);
+    if (r.has_return) r.p_W = poses[i] * r.p_S;
+    returns[begin + i] = r;
+  }
 }
 
 const Hdl64eModel* LaserSimulator::hdl64e(int id) const {
@@ -220,25 +254,21 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
     GatherFirings(t_begin_s, t_end_s);
     returns.resize(firings.size());
     scene_.Update(world, t_begin_s, t_end_s, options_.motion_step_s, scratch_coverage_);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, firings.size(), 256),
+    // Packets of one sensor's consecutive firings (coherent rays), cut at
+    // fixed places whatever the thread count.
+    std::vector<std::size_t>& packets = scratch_packets_;
+    packets.clear();
+    for (std::size_t i = 0; i < firings.size(); ++i) {
+      if (packets.empty() || unit_of[i] != unit_of[i - 1] ||
+          i - packets.back() == LaserScene::kPacket) {
+        packets.push_back(i);
+      }
+    }
+    packets.push_back(firings.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, packets.size() - 1, 16),
                       [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                          const Firing& f = firings[i];
-                          const Unit& u = *units_[static_cast<std::size_t>(unit_of[i])];
-                          const Eigen::Isometry3d X_WS = sensors_[u.id].PoseAt(f.t_s);
-                          SceneRay ray;
-                          ray.origin_W = X_WS * f.origin_S;
-                          ray.direction_W = X_WS.linear() * f.direction_S;
-                          ray.t_s = f.t_s;
-                          ray.max_distance_m = u.max_distance_m;
-                          ray.foliage_key = u.foliage_key;
-                          ray.index = static_cast<std::uint64_t>(f.index);
-                          const TrueHit hit = CastBeam(u, ray);
-                          const FiringRng rng(u.noise_key, static_cast<std::uint64_t>(f.index));
-                          LaserReturn r = u.lda ? u.lda->Measure(f, hit, rng)
-                                                : u.hdl->Measure(f, hit, rng);
-                          if (r.has_return) r.p_W = X_WS * r.p_S;
-                          returns[i] = r;
+                        for (std::size_t p = range.begin(); p != range.end(); ++p) {
+                          CastFirings(firings, unit_of, packets[p], packets[p + 1], returns);
                         }
                       });
   });

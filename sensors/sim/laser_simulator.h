@@ -112,7 +112,9 @@ class LaserSimulator {
   struct Block;    // the firings of one sensor in part of a window
   void GatherFirings(double t_begin_s, double t_end_s);
   void AppendColumn(Unit& unit, const LaserSensor& sensor, LaserOutput* out);
-  TrueHit CastBeam(const Unit& unit, const SceneRay& ray) const;
+  TrueHit CastDivergent(const Unit& unit, const BeamDivergence& beam, const SceneRay& ray) const;
+  void CastFirings(const std::vector<Firing>& firings, const std::vector<int>& unit_of,
+                   std::size_t begin, std::size_t end, std::vector<LaserReturn>& returns) const;
   LaserScene scene_;
   std::vector<LaserSensor> sensors_;
   std::vector<std::unique_ptr<Unit>> units_;
@@ -123,6 +125,7 @@ class LaserSimulator {
   std::vector<Firing> scratch_firings_;
   std::vector<int> scratch_unit_of_;
   std::vector<LaserReturn> scratch_returns_;
+  std::vector<std::size_t> scratch_packets_;  // first firing of each packet, then the end
   std::vector<RayCoverage> scratch_coverage_;  // by sensor
   std::vector<std::unique_ptr<Block>> blocks_;  // by sensor, then time
   std::unique_ptr<Workers> workers_;

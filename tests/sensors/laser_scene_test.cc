@@ -1,5 +1,6 @@
 #include "sensors/sim/laser_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -105,6 +106,85 @@ TEST(LaserSceneTest, TreeLetsTheConfiguredShareThrough) {
   share_through(6, &c);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
+}
+
+// CastPacket against Cast on every firing of an HDL-64E among the plaza's
+// walking people, with a tree's foliage (passes and draws) and a wall: in
+// packets of 16 consecutive firings, as LaserSimulator forms them, and in
+// packets of 1 to 16 firings spread over the revolution, to show that a
+// lane's answer does not depend on its packet's other rays.
+TEST(LaserSceneTest, PacketsGiveWhatEachRayCastAloneGives) {
+  SceneConfig scene;
+  scene.walls.push_back({.name = "north", .from_m = {-5, 21}, .to_m = {25, 21}});
+  TreeConfig tree;
+  tree.center_m = {4, 14};
+  tree.foliage_transmittance = 0.5;
+  scene.trees.push_back(tree);
+  const LaserSensor hdl{.name = "hdl", .X_WS = PoseConfig{.position_m = {10, 6, 1.2}}.ToIsometry(),
+                        .config = Hdl64eConfig{}};
+  int k = 0, on_people = 0, on_foliage = 0, rays_cast = 0;
+  double worst_m = 0.0;
+  testing::RunPlazaCrowd(scene, {hdl}, 20.0, 0.3, 2, "packets", [&](const World&,
+                                                                   const LaserSimulator& lasers,
+                                                                   const LaserOutput&) {
+    const double t0 = 20.0 + 0.1 * k, t1 = 20.0 + 0.1 * (k + 1);
+    ++k;
+    std::vector<Firing> firings;
+    lasers.hdl64e(0)->FiringsIn(t0, t1, &firings);
+    std::vector<SceneRay> rays(firings.size());
+    for (std::size_t i = 0; i < firings.size(); ++i) {
+      rays[i].origin_W = hdl.X_WS * firings[i].origin_S;
+      rays[i].direction_W = hdl.X_WS.linear() * firings[i].direction_S;
+      rays[i].t_s = firings[i].t_s;
+      rays[i].max_distance_m = 120.0;
+      rays[i].foliage_key = 77;
+      rays[i].index = static_cast<std::uint64_t>(firings[i].index);
+    }
+    const LaserScene& s = lasers.scene();
+    std::vector<TrueHit> alone(rays.size());
+    for (std::size_t i = 0; i < rays.size(); ++i) alone[i] = s.Cast(rays[i]);
+    const auto expect_same = [&](const std::vector<std::size_t>& lanes) {
+      std::vector<SceneRay> packet;
+      for (std::size_t i : lanes) packet.push_back(rays[i]);
+      std::vector<TrueHit> hits(packet.size());
+      s.CastPacket(packet, hits);
+      for (std::size_t j = 0; j < lanes.size(); ++j) {
+        const TrueHit& a = alone[lanes[j]];
+        const TrueHit& b = hits[j];
+        ASSERT_EQ(a.hit, b.hit) << "ray " << lanes[j];
+        if (!a.hit) continue;
+        ++rays_cast;
+        EXPECT_EQ(a.label.kind, b.label.kind) << "ray " << lanes[j];
+        EXPECT_EQ(a.label.id, b.label.id) << "ray " << lanes[j];
+        EXPECT_NEAR(a.cos_incidence, b.cos_incidence, 1e-4) << "ray " << lanes[j];
+        worst_m = std::max(worst_m, std::abs(a.distance_m - b.distance_m));
+        on_people += a.label.kind == HitKind::kPerson;
+        on_foliage += a.label.id == 3;
+      }
+    };
+    for (std::size_t first = 0; first < rays.size(); first += LaserScene::kPacket) {
+      std::vector<std::size_t> lanes;
+      for (std::size_t i = first; i < std::min(rays.size(), first + LaserScene::kPacket); ++i) {
+        lanes.push_back(i);
+      }
+      expect_same(lanes);
+    }
+    // Packets of 1, 2, ..., 16 rays, each lane a ray far from the others.
+    std::size_t next = 0;
+    for (std::size_t size = 1; next < rays.size(); size = size % LaserScene::kPacket + 1) {
+      std::vector<std::size_t> lanes;
+      for (std::size_t j = 0; j < size; ++j) {
+        lanes.push_back((next * 7919 + j * 104729) % rays.size());
+      }
+      next += size;
+      expect_same(lanes);
+    }
+  });
+  EXPECT_GT(on_people, 1000);
+  EXPECT_GT(on_foliage, 100);
+  // Measured 0 on AVX-512 (the packet and single-ray kernels round alike); a
+  // float's rounding at 120 m is 8 um: anything larger is another surface.
+  EXPECT_LT(worst_m, 1e-5) << "of " << rays_cast << " hits";
 }
 
 }  // namespace

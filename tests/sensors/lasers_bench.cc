@@ -6,15 +6,19 @@
 //   realtime_x  - simulated seconds per wall second.
 // BM_Hdl64eFull is the whole model (exact per-ray time with the bodies posed
 // every 2.5 ms, labels, noise, intensity); BM_Hdl64ePlain casts the same rays
-// with rtcIntersect1 on the static scene only, nothing else, in the same run.
+// with rtcIntersect1 on the static scene only, nothing else, in the same run,
+// and BM_Hdl64ePlainPacket as the full model casts them there: 16 at a time.
 // BM_Hdl64eMoving is the whole model on a moving mount (MountTrajectory).
 // BM_Hdl64eDivergent is the whole model with beam divergence on (3 mrad, 7
 // sub-rays per firing); its rays_per_s counts firings, as the others' do.
 //
 //   build-sensors/tests/sensors/lasers_bench --benchmark_min_time=3
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
+#include <span>
 #include <thread>
 
 #include <benchmark/benchmark.h>
@@ -150,8 +154,10 @@ void BM_SceneUpdate(benchmark::State& state) {
 BENCHMARK(BM_SceneUpdate)->Arg(25)->Arg(100)->Arg(500)->UseRealTime()->Unit(benchmark::kMillisecond);
 void BM_LdaFull(benchmark::State& state) { RunModel(state, Lda()); }
 
-// The same rays as one HDL-64E revolution, plain rtcIntersect1 on the static scene.
-void BM_Hdl64ePlain(benchmark::State& state) {
+// The same rays as one HDL-64E revolution, plain rtcIntersect1 on the static
+// scene (BM_Hdl64ePlain) or plain rtcIntersect16 on packets of 16 consecutive
+// firings, as the full model forms them (BM_Hdl64ePlainPacket).
+void CastPlain(benchmark::State& state, bool packets) {
   const int threads = static_cast<int>(state.range(0));
   const LaserSensor sensor = Hdl();
   const Hdl64eModel model(std::get<Hdl64eConfig>(sensor.config), LoadHdl64eCalibration({}));
@@ -170,9 +176,18 @@ void BM_Hdl64ePlain(benchmark::State& state) {
     std::vector<std::thread> workers;
     for (int w = 0; w < threads; ++w) {
       workers.emplace_back([&, w] {
-        for (std::size_t i = w; i < rays.size(); i += threads) {
-          const double d = scene.CastStatic(rays[i]);
-          if (std::isfinite(d)) sums[w] += d;
+        const std::size_t step = packets ? LaserScene::kPacket : 1;
+        std::array<double, LaserScene::kPacket> d;
+        for (std::size_t i = w * step; i < rays.size(); i += threads * step) {
+          const std::size_t n = std::min(step, rays.size() - i);
+          if (packets) {
+            scene.CastStaticPacket(std::span(rays).subspan(i, n), std::span(d).first(n));
+          } else {
+            d[0] = scene.CastStatic(rays[i]);
+          }
+          for (std::size_t j = 0; j < n; ++j) {
+            if (std::isfinite(d[j])) sums[w] += d[j];
+          }
         }
       });
     }
@@ -184,10 +199,14 @@ void BM_Hdl64ePlain(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(cast), benchmark::Counter::kIsRate);
 }
 
+void BM_Hdl64ePlain(benchmark::State& state) { CastPlain(state, false); }
+void BM_Hdl64ePlainPacket(benchmark::State& state) { CastPlain(state, true); }
+
 BENCHMARK(BM_Hdl64eFull)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hdl64eMoving)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hdl64eDivergent)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hdl64ePlain)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Hdl64ePlainPacket)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LdaFull)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
