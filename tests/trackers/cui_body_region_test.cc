@@ -1,5 +1,7 @@
 #include "trackers/cui/body_region.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "cui_image_util.h"
@@ -34,6 +36,27 @@ TEST(CuiBodyRegionTest, UsableInsideTheImageOnly) {
   CuiFusionConfig low = config;
   low.min_ellipse_height_px = 24.0;
   EXPECT_TRUE(UsableBodyRegion(camera, {0.0, 12.0}, low));
+}
+
+// A level camera h above the region centres' plane: x = (u - cx) d / f and
+// d = h f / (v - cy), so per pixel d/f across and d^2 / (h f) along the line
+// of sight (central differences of one pixel: within 1 %).
+TEST(CuiBodyRegionTest, GroundPerPixelIsTheImagesResolutionOnTheGround) {
+  CameraCalibration camera = testing::TestCamera();
+  camera.X_WC = PoseConfig{.position_m = {0, 0, 3}, .yaw_deg = 90}.ToIsometry() *
+                CameraFromSensorFrame();
+  const CuiFusionConfig config;
+  const double f = camera.intrinsics.fx_px, h = 3.0 - 0.5 * config.body_height_m;
+  for (const double d : {4.0, 8.0, 12.0}) {
+    const auto e = ComputeBodyEllipse(camera, {0.0, d}, config.body_height_m, config.body_width_m);
+    ASSERT_TRUE(e.has_value());
+    const auto j = GroundPerPixel(camera, {e->x_px, e->y_px}, config);
+    ASSERT_TRUE(j.has_value());
+    EXPECT_NEAR((*j)(0, 0), d / f, 0.01 * d / f) << d;
+    EXPECT_NEAR(std::abs((*j)(1, 1)), d * d / (h * f), 0.01 * d * d / (h * f)) << d;
+    EXPECT_NEAR((*j)(1, 0), 0.0, 1e-9);
+    EXPECT_NEAR((*j)(0, 1), 0.0, 1e-9);
+  }
 }
 
 }  // namespace

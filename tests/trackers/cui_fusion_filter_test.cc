@@ -65,6 +65,20 @@ TEST(CuiFusionFilterTest, AConfidentVisionResultWeighsMoreThanTheLaser) {
   EXPECT_GT(f.position_W().x(), 0.0);
 }
 
+// A vision noise shape S = diag(1, 16) (CuiFusionConfig::vision_noise_from_image:
+// four times the noise's spread along y): vision alone, P_M = 0.8 so that
+// delta_V = delta. Along x the gain on p is 3 / 4 as with I; along y the
+// innovation variance is 3 delta + 16 delta, the gain 3 / 19.
+TEST(CuiFusionFilterTest, AShapedVisionNoiseWeighsEachDirectionByItsOwn) {
+  FusionFilter f({0, 0}, {0, 0}, CuiFusionConfig{});
+  f.Predict();
+  Eigen::Matrix2d shape;
+  shape << 1, 0, 0, 16;
+  f.Correct(std::nullopt, Eigen::Vector2d(0.4, 0.4), 0.8, shape);
+  EXPECT_NEAR(f.position_W().x(), 0.4 * 3 / 4, kTol);
+  EXPECT_NEAR(f.position_W().y(), 0.4 * 3 / 19, kTol);
+}
+
 TEST(CuiFusionFilterTest, CorrectAgainStartsFromThePrediction) {
   FusionFilter a({0, 0}, {0.1, 0}, CuiFusionConfig{});
   FusionFilter b({0, 0}, {0.1, 0}, CuiFusionConfig{});

@@ -39,13 +39,22 @@ struct SceneRun {
   std::vector<Track> laser_only;
   std::vector<Track> fused;
   int relinks{0};
+  Walker walker;
 };
 
 // With `hidden_until_s` after kGapFromS, the laser loses the walker until
 // then instead of kGapToS, and the camera does not show them either (behind
 // something that hides the whole body).
+// With `one_foot_from_s` inside the gap, the laser sees the walker's foot 0
+// again from then to the gap's end, but not foot 1: too little to seed a
+// trajectory (a seed needs step candidates, pairs of feet); and the camera
+// shows the walker ever farther along its line of sight than they are, up to
+// kDepthErrorM at the gap's end, as vision's own error along it drifts
+// (CuiFusionConfig::free_foot_gate_m).
+constexpr double kDepthErrorM = 0.8;
 SceneRun RunScene(double change_s, const CuiFusionConfig& fusion_config = {},
-                  std::optional<double> hidden_until_s = std::nullopt) {
+                  std::optional<double> hidden_until_s = std::nullopt,
+                  std::optional<double> one_foot_from_s = std::nullopt) {
   const double gap_to_s = hidden_until_s.value_or(kGapToS);
   Scene scene;
   const Walker walker{.start_W = {-3.0, 3.0}, .velocity_W = {1.2, 0.0}, .step_s = 0.35};
@@ -57,8 +66,11 @@ SceneRun RunScene(double change_s, const CuiFusionConfig& fusion_config = {},
       CastAll(scene, {Scanner{.id = 0, .p_W = {0.0, -1.0}, .yaw_deg = 90.0}}, kDurationS, &rng);
   for (LaserScan& scan : scans) {
     if (scan.t_end_s < kGapFromS || scan.t_end_s > gap_to_s) continue;
+    const bool one_foot = one_foot_from_s && scan.t_end_s >= *one_foot_from_s;
     for (LaserReturn& r : scan.returns) {
-      if (r.label.kind == HitKind::kPerson) r.has_return = false;
+      if (r.label.kind != HitKind::kPerson) continue;
+      const double to_foot_0_m = (r.p_W.head<2>() - walker.Foot(0, r.t_s)).norm();
+      if (!one_foot || to_foot_0_m > 0.1) r.has_return = false;
     }
   }
   const CameraCalibration camera = TestCamera();
@@ -72,9 +84,14 @@ SceneRun RunScene(double change_s, const CuiFusionConfig& fusion_config = {},
       laser.AddScan(scans[next_scan]);
       fusion.AddScan(scans[next_scan]);
     }
-    PaintedPerson p{.ground_W = walker.Body(t_s)};
+    Eigen::Vector2d seen_W = walker.Body(t_s);
+    if (one_foot_from_s && t_s >= *one_foot_from_s && t_s <= gap_to_s) {
+      const double drift = (t_s - *one_foot_from_s) / (gap_to_s - *one_foot_from_s);
+      seen_W += drift * kDepthErrorM * (seen_W - camera.position_W().head<2>()).normalized();
+    }
+    PaintedPerson p{.ground_W = seen_W};
     if (t_s >= change_s)
-      p = {.ground_W = walker.Body(t_s), .shirt = {30, 160, 40}, .trousers = {200, 200, 60}};
+      p = {.ground_W = seen_W, .shirt = {30, 160, 40}, .trousers = {200, 200, 60}};
     const bool hidden = hidden_until_s && t_s >= kGapFromS && t_s <= *hidden_until_s;
     fusion.AddImage(
         PaintImage(camera, hidden ? std::vector<PaintedPerson>{} : std::vector{p}, t_s, k));
@@ -85,6 +102,7 @@ SceneRun RunScene(double change_s, const CuiFusionConfig& fusion_config = {},
   }
   run.laser_only = laser.Finish();
   run.fused = fusion.Finish();
+  run.walker = walker;
   run.relinks = fusion.relinks();
   return run;
 }
@@ -151,6 +169,40 @@ TEST(CuiFusionTrackerTest, AMeanShiftResultBeyondTheNeighbourhoodIsNoObservation
     }
   }
   EXPECT_EQ(in_gap, 0);
+}
+
+// Mean distance from the walker over [from_s, to_s] of the one fused track.
+double FusedErrorM(const SceneRun& run, double from_s, double to_s) {
+  EXPECT_EQ(run.fused.size(), 1u);
+  if (run.fused.empty()) return 0.0;
+  double sum_m = 0.0;
+  int n = 0;
+  for (const TrackSample& s : run.fused.front().samples) {
+    if (s.t_s < from_s || s.t_s > to_s) continue;
+    sum_m += (s.p_W - run.walker.Body(s.t_s)).norm();
+    ++n;
+  }
+  EXPECT_GE(n, 5);
+  return sum_m / std::max(n, 1);
+}
+
+// The laser trajectory ends in the gap (0.5 s of coasting) and one foot comes
+// back at 3.7 s, which no trajectory takes, while vision sees the walker
+// drift away along its line of sight: with free_foot_gate_m the object that vision holds
+// takes the foot as its laser observation and stays near the walker, without
+// it (the paper's) it follows vision off.
+TEST(CuiFusionTrackerTest, AnObjectHeldByVisionTakesAFootNoTrajectoryTook) {
+  constexpr double kOneFootFromS = 3.7;
+  const SceneRun with = RunScene(1e9, CuiFusionConfig{}, std::nullopt, kOneFootFromS);
+  ASSERT_EQ(with.laser_only.size(), 2u);  // the foot alone started no trajectory
+  CuiFusionConfig paper;
+  paper.free_foot_gate_m = 0;
+  const SceneRun without = RunScene(1e9, paper, std::nullopt, kOneFootFromS);
+  const double with_m = FusedErrorM(with, kOneFootFromS + 0.2, kGapToS);
+  const double without_m = FusedErrorM(without, kOneFootFromS + 0.2, kGapToS);
+  EXPECT_GT(without_m, 0.25);
+  // Measured 0.23 against 0.39 m: the foot is itself up to half a step off the body.
+  EXPECT_LT(with_m, 0.7 * without_m) << "with " << with_m << " m, without " << without_m << " m";
 }
 
 TEST(CuiFusionTrackerTest, ADifferentlyDressedPersonIsNotJoined) {

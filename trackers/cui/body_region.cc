@@ -31,4 +31,18 @@ std::optional<Eigen::Vector2d> GroundFromBodyRegion(const CameraCalibration& cam
   return GroundFromEllipseCentre(camera, centre_px, config.body_height_m);
 }
 
+std::optional<Eigen::Matrix2d> GroundPerPixel(const CameraCalibration& camera,
+                                              const Eigen::Vector2d& centre_px,
+                                              const CuiFusionConfig& config) {
+  Eigen::Matrix2d j;
+  for (int axis = 0; axis < 2; ++axis) {
+    const Eigen::Vector2d step = Eigen::Vector2d::Unit(axis);
+    const auto ahead = GroundFromBodyRegion(camera, centre_px + step, config);
+    const auto behind = GroundFromBodyRegion(camera, centre_px - step, config);
+    if (!ahead || !behind) return std::nullopt;
+    j.col(axis) = 0.5 * (*ahead - *behind);
+  }
+  return j;
+}
+
 }  // namespace footfall

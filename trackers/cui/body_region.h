@@ -27,4 +27,12 @@ std::optional<Eigen::Vector2d> GroundFromBodyRegion(const CameraCalibration& cam
                                                     const Eigen::Vector2d& centre_px,
                                                     const CuiFusionConfig& config);
 
+/// J = d ground / d centre: how the ground point of a body region centred on
+/// `centre_px` moves per pixel of that centre (columns: per pixel in x, in y),
+/// by central differences of GroundFromBodyRegion one pixel either side.
+/// nullopt where a neighbouring pixel has no ground point (at the horizon).
+std::optional<Eigen::Matrix2d> GroundPerPixel(const CameraCalibration& camera,
+                                              const Eigen::Vector2d& centre_px,
+                                              const CuiFusionConfig& config);
+
 }  // namespace footfall

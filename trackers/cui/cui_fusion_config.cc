@@ -17,8 +17,10 @@ void CuiFusionConfig::Serialize(Archive& a) {
   a.Visit("mean_shift_max_iterations", &mean_shift_max_iterations, AtLeast(1));
   a.Visit("mean_shift_epsilon_px", &mean_shift_epsilon_px, Positive());
   a.Visit("vision_max_offset_m", &vision_max_offset_m, Positive());
+  a.Visit("free_foot_gate_m", &free_foot_gate_m, NonNegative());
   a.Visit("prediction_confidence", &prediction_confidence, Between(0, 1));
   a.Visit("laser_confidence", &laser_confidence, Between(0, 1));
+  a.Visit("vision_noise_from_image", &vision_noise_from_image);
   a.Visit("laser_confidence_sigma_m", &laser_confidence_sigma_m, Positive());
   a.Visit("accept_confidence", &accept_confidence, Between(0, 1));
   a.Visit("inactive_timeout_s", &inactive_timeout_s, Positive());

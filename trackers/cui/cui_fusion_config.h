@@ -68,6 +68,22 @@ struct CuiFusionConfig {
   /// ends on a neighbour or the floor 1-2 m away (10% of the results) and pulls
   /// the fused position off the person. @pre > 0
   double vision_max_offset_m{0.5};
+  /// Feet for an object that vision holds without a laser trajectory
+  /// (footfall's, not the paper's, whose fusion reads only the laser's
+  /// trajectories; 0: the paper's). The laser subsystem loses a person it
+  /// still sees in part (one foot, a few returns: too little to extend or seed
+  /// a trajectory), and vision alone then places the person well across the
+  /// line of sight but poorly along it (on exhibition_hall, 118 of the 127
+  /// frames in which the fused track strayed 0.6 m or more from a person were
+  /// off along the camera's line of sight, docs/cui.md). So an object with a
+  /// mean-shift result and no laser trajectory takes the mean of the one or
+  /// two foot candidates nearest its prediction, within this distance, that no
+  /// laser trajectory took, as its laser observation. Chosen: 0.5 m, a
+  /// step's reach from the body centre (max_step_m). Measured on
+  /// exhibition_hall, 600 s, with vision_noise_from_image: fragmentations 185
+  /// -> 181, MOTA 42.0 -> 43.1 % (in the camera's view 59 -> 53, 81.0 ->
+  /// 85.2 %). @pre >= 0
+  double free_foot_gate_m{0.5};
 
   // --- Fusion (Sec. V) ---------------------------------------------------------------
   /// Paper: the noise intensity of a source of confidence P is delta = -ln P
@@ -75,6 +91,19 @@ struct CuiFusionConfig {
   /// the constant confidence 0.8, the vision result P_V = P_M. @pre in (0, 1)
   double prediction_confidence{0.8};
   double laser_confidence{0.8};  ///< @pre in (0, 1)
+  /// The shape of the vision result's noise on the ground. The paper's is
+  /// delta_V I, the same in every direction (false). But a camera measures the
+  /// bearing of a body well and its distance poorly: at 14 m from the hall's
+  /// camera (3.5 m up, f = 348 px) one pixel of the body region's centre is
+  /// 4 cm across the line of sight and 16 cm along it. True (chosen): delta_V
+  /// J J^T / l, J the ground point's derivative by the region centre's pixel
+  /// (GroundPerPixel), l the smallest eigenvalue of J J^T, so that the noise
+  /// is the paper's across the line of sight and grows along it as the image
+  /// loses depth. Measured on exhibition_hall, 600 s (docs/cui.md): with the
+  /// paper's, 118 of the 127 frames in which the fused track strayed 0.6 m or
+  /// more from a person in the camera's view were off along the line of
+  /// sight; with this, the fusion's fragmentations fell from 204 to 185.
+  bool vision_noise_from_image{true};
   /// Paper: after fusion, the laser result's confidence is
   /// P_L = exp(-|X_L - X*|^2 / (2 sigma^2)); sigma is not given. Chosen: 0.3 m,
   /// the spread between a laser feet midpoint and a vision body centre of one

@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/Eigenvalues>
+
 #include "base/input_error.h"
 #include "trackers/cui/body_region.h"
 #include "trackers/cui/mean_shift.h"
@@ -76,7 +78,8 @@ void CuiFusionTracker::ProcessReadyImages(bool finishing) {
       laser_frames_.pop_front();
     }
     const bool usable = !laser_frames_.empty() && laser_frames_.front().t_s <= t_s + kSameTimeS;
-    Step(images_.front(), usable ? laser_frames_.front() : LaserFrame{.t_s = t_s, .live = {}});
+    Step(images_.front(), usable ? laser_frames_.front()
+                                 : LaserFrame{.t_s = t_s, .live = {}, .free_feet_W = {}});
     images_.pop_front();
   }
 }
@@ -110,11 +113,19 @@ void CuiFusionTracker::Step(const CameraImage& image, const LaserFrame& laser) {
     const std::optional<Eigen::Vector2d> vision_W =
         vision ? std::optional(vision->ground_W) : std::nullopt;
     const double score = vision ? vision->score : 0.0;
+    const Eigen::Matrix2d shape =
+        vision ? VisionNoiseShape(vision->ground_W) : Eigen::Matrix2d::Identity();
     // The laser result fuses only in the paper's variant; vision-only still
     // takes the appearance model where the laser trajectory stands (below).
-    const std::optional<Eigen::Vector2d> fused_laser_W =
-        sources_ == CuiFusionSources::kLaserAndVision ? laser_W : std::nullopt;
-    FusionConfidence c = o.filter.Correct(fused_laser_W, vision_W, score);
+    // Without a trajectory, the feet that no trajectory took may stand in.
+    std::optional<Eigen::Vector2d> fused_laser_W;
+    if (sources_ == CuiFusionSources::kLaserAndVision) {
+      fused_laser_W = laser_W;
+      if (!laser_W && vision_W && config_.free_foot_gate_m > 0) {
+        fused_laser_W = FreeFeetNear(laser.free_feet_W, o.filter.position_W());
+      }
+    }
+    FusionConfidence c = o.filter.Correct(fused_laser_W, vision_W, score, shape);
     // Situation II: the laser errs where another trajectory is close by.
     const auto laser_confusable = [&] {
       if (config_.laser_conflict_neighbour_m <= 0) return true;
@@ -123,11 +134,12 @@ void CuiFusionTracker::Step(const CameraImage& image, const LaserFrame& laser) {
         return s.id != o.laser_id && (s.p_W - p_W).norm() <= config_.laser_conflict_neighbour_m;
       });
     };
-    if (fused_laser_W && vision_W && c.laser < config_.laser_conflict_confidence &&
+    // Only a trajectory can be unlinked: free feet are no one's.
+    if (laser_W && fused_laser_W && vision_W && c.laser < config_.laser_conflict_confidence &&
         c.vision >= config_.match_min_score && laser_confusable()) {
       o.laser_id = 0;
       ++conflicts_;
-      c = o.filter.Correct(std::nullopt, vision_W, score);
+      c = o.filter.Correct(std::nullopt, vision_W, score, shape);
     }
     if (!o.model && laser_W) {
       if (const auto region = UsableBodyRegion(camera_, *laser_W, config_)) {
@@ -168,6 +180,41 @@ void CuiFusionTracker::Step(const CameraImage& image, const LaserFrame& laser) {
 
   LinkLaserTrajectories(image, laser, t_s);
   last_step_s_ = t_s;
+}
+
+// The mean of the one or two feet nearest `p_W` within free_foot_gate_m.
+std::optional<Eigen::Vector2d> CuiFusionTracker::FreeFeetNear(
+    const std::vector<Eigen::Vector2d>& feet_W, const Eigen::Vector2d& p_W) const {
+  std::vector<std::pair<double, Eigen::Vector2d>> near;
+  for (const Eigen::Vector2d& f : feet_W) {
+    const double d_m = (f - p_W).norm();
+    if (d_m <= config_.free_foot_gate_m) near.emplace_back(d_m, f);
+  }
+  if (near.empty()) return std::nullopt;
+  // By distance, then position: deterministic.
+  std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first
+                              : std::make_pair(a.second.x(), a.second.y()) <
+                                    std::make_pair(b.second.x(), b.second.y());
+  });
+  if (near.size() == 1) return near[0].second;
+  return Eigen::Vector2d(0.5 * (near[0].second + near[1].second));
+}
+
+// The shape of a vision result's noise on the ground at `ground_W`
+// (CuiFusionConfig::vision_noise_from_image): J J^T scaled to a smallest
+// eigenvalue of 1, so that across the line of sight it is the paper's.
+Eigen::Matrix2d CuiFusionTracker::VisionNoiseShape(const Eigen::Vector2d& ground_W) const {
+  if (!config_.vision_noise_from_image) return Eigen::Matrix2d::Identity();
+  const std::optional<BodyEllipse> e =
+      ComputeBodyEllipse(camera_, ground_W, config_.body_height_m, config_.body_width_m);
+  if (!e) return Eigen::Matrix2d::Identity();
+  const std::optional<Eigen::Matrix2d> j =
+      GroundPerPixel(camera_, Eigen::Vector2d(e->x_px, e->y_px), config_);
+  if (!j) return Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d jj = *j * j->transpose();
+  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(jj).eigenvalues()(0);
+  return smallest > 0 ? Eigen::Matrix2d(jj / smallest) : Eigen::Matrix2d::Identity();
 }
 
 void CuiFusionTracker::LinkLaserTrajectories(const CameraImage& image, const LaserFrame& laser,

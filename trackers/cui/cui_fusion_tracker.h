@@ -63,7 +63,11 @@ namespace footfall {
 /// revives it under its id.
 ///
 /// Objects outside the camera's view go on with the laser alone, objects
-/// without laser data with vision alone (the paper's Situation I).
+/// without laser data with vision alone (the paper's Situation I). Beyond the
+/// paper: an object that vision holds without a laser trajectory takes the
+/// foot candidates near it that no trajectory took as its laser observation
+/// (free_foot_gate_m), and the vision result's noise takes the image's shape
+/// on the ground (vision_noise_from_image).
 ///
 /// Tracks: one per object, id = object id (1, 2, ... in order of birth), one
 /// sample per step in which it was active. Deterministic.
@@ -117,6 +121,9 @@ class CuiFusionTracker {
 
   void ProcessReadyImages(bool finishing);
   void Step(const CameraImage& image, const LaserFrame& laser);
+  std::optional<Eigen::Vector2d> FreeFeetNear(const std::vector<Eigen::Vector2d>& feet_W,
+                                              const Eigen::Vector2d& p_W) const;
+  Eigen::Matrix2d VisionNoiseShape(const Eigen::Vector2d& ground_W) const;
   void LinkLaserTrajectories(const CameraImage& image, const LaserFrame& laser, double t_s);
 
   CuiFusionConfig config_;

@@ -85,13 +85,16 @@ void CuiLaserTracker::ProcessFrame(std::int64_t k, std::vector<Eigen::Vector2d> 
   for (std::size_t c = 0; c < feet.size(); ++c) {
     if (!taken[c]) free_feet.push_back(feet[c]);
   }
+  LaserFrame frame{.t_s = t_s, .live = {}, .free_feet_W = {}};
+  if (on_frame_) {
+    for (const FootCandidate& foot : free_feet) frame.free_feet_W.push_back(foot.p_W);
+  }
   std::vector<Eigen::Vector2d> live_mid;
   for (const WalkingTrack& track : live_) live_mid.push_back(track.position_W());
   for (const Seed& seed : seeds_.AddFrame(t_s, std::move(free_feet), live_mid)) {
     live_.emplace_back(next_id_++, seed, config_);
   }
   if (on_frame_) {
-    LaserFrame frame{.t_s = t_s, .live = {}};
     for (const WalkingTrack& track : live_) {
       frame.live.push_back({.id = track.id(),
                             .p_W = track.position_W(),

@@ -26,10 +26,12 @@ struct LaserTrajectoryState {
   double last_seen_s{0.0};                ///< Last frame with an associated foot.
 };
 
-/// The live trajectories after frame `t_s`, in order of id.
+/// The live trajectories after frame `t_s`, in order of id, and the foot
+/// candidates of the frame that none of them took.
 struct LaserFrame {
   double t_s{0.0};
   std::vector<LaserTrajectoryState> live;
+  std::vector<Eigen::Vector2d> free_feet_W;
 };
 
 /// The laser-only people tracker of Cui, Zha, Zhao and Shibasaki (IROS 2005,

@@ -44,7 +44,7 @@ void FusionFilter::Predict() {
 
 FusionConfidence FusionFilter::Correct(const std::optional<Eigen::Vector2d>& laser_W,
                                        const std::optional<Eigen::Vector2d>& vision_W,
-                                       double vision_score) {
+                                       double vision_score, const Eigen::Matrix2d& vision_shape) {
   FusionConfidence c;
   const int n = (laser_W ? 1 : 0) + (vision_W ? 1 : 0);
   if (n > 0) {
@@ -53,17 +53,21 @@ FusionConfidence FusionFilter::Correct(const std::optional<Eigen::Vector2d>& las
     cv::Mat R = cv::Mat::zeros(2 * n, 2 * n, CV_64F);
     cv::Mat z(2 * n, 1, CV_64F);
     int row = 0;
-    const auto add = [&](const Eigen::Vector2d& p, double delta) {
+    const auto add = [&](const Eigen::Vector2d& p, const Eigen::Matrix2d& noise) {
       H.at<double>(row, 0) = H.at<double>(row + 1, 1) = 1.0;
-      R.at<double>(row, row) = R.at<double>(row + 1, row + 1) = delta;
+      for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) R.at<double>(row + i, row + j) = noise(i, j);
+      }
       z.at<double>(row) = p.x();
       z.at<double>(row + 1) = p.y();
       row += 2;
     };
-    if (laser_W) add(*laser_W, NoiseIntensity(config_.laser_confidence));
+    if (laser_W) {
+      add(*laser_W, NoiseIntensity(config_.laser_confidence) * Eigen::Matrix2d::Identity());
+    }
     // A perfect match (P_M = 1) is a noiseless observation, delta_V = 0; the
     // innovation covariance stays invertible through the prediction's.
-    if (vision_W) add(*vision_W, NoiseIntensity(vision_score));
+    if (vision_W) add(*vision_W, NoiseIntensity(vision_score) * vision_shape);
     kf_->measurementMatrix = H;
     kf_->measurementNoiseCov = R;
     // correct() starts from statePre/errorCovPre, which Predict left as the

@@ -31,7 +31,8 @@ struct FusionConfidence {
 /// intensities delta = -ln P of the confidences P_t = prediction_confidence,
 /// P_L = laser_confidence and P_V = P_M (the paper's constant alpha cancels:
 /// the gain depends only on the noises' ratios, the initial covariance
-/// included, which is delta_t I_4).
+/// included, which is delta_t I_4). The vision block may take a shape S
+/// instead of I_2, delta_V S (CuiFusionConfig::vision_noise_from_image).
 ///
 /// cv::KalmanFilter starts with a zero measurement matrix and a zero posterior
 /// covariance: both are set here, and the measurement matrix and noise before
@@ -52,9 +53,11 @@ class FusionFilter {
   /// (neither: the estimate is the prediction) and evaluates the confidences
   /// after fusion. May be called again in the same step to fuse other
   /// observations instead: each call starts from the prediction.
-  /// @pre vision_score in (0, 1] when vision_W is given.
+  /// @pre vision_score in (0, 1] when vision_W is given; vision_shape
+  /// symmetric positive definite.
   FusionConfidence Correct(const std::optional<Eigen::Vector2d>& laser_W,
-                           const std::optional<Eigen::Vector2d>& vision_W, double vision_score);
+                           const std::optional<Eigen::Vector2d>& vision_W, double vision_score,
+                           const Eigen::Matrix2d& vision_shape = Eigen::Matrix2d::Identity());
 
   Eigen::Vector2d position_W() const;
   Eigen::Vector2d velocity_per_step() const;
