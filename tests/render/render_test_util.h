@@ -2,22 +2,18 @@
 
 // Worlds and cameras shared by the render tests and benchmark.
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <string>
 
 #include "render/camera_config.h"
 #include "sim/world.h"
 #include "tests/sim/plaza_fixture.h"
+#include "tests/temp_dir_test.h"
 
 namespace footfall::testing {
 
 inline std::filesystem::path RenderTestDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("footfall_render_test_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return ProcessTempDir("render_test", name);
 }
 
 /// The test plaza (tests/sim/plaza_fixture.h: walking area x, y in [0, 20])

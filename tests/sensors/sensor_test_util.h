@@ -4,8 +4,6 @@
 // geometry (point-to-triangle distance, ray-triangle intersection) that the
 // tests check the ray caster with.
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -20,14 +18,12 @@
 #include "sensors/sim/laser_simulator.h"
 #include "sim/world.h"
 #include "tests/sim/plaza_fixture.h"
+#include "tests/temp_dir_test.h"
 
 namespace footfall::testing {
 
 inline std::filesystem::path TestDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("footfall_sensors_test_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return ProcessTempDir("sensors_test", name);
 }
 
 /// A world without anyone in it (no SUMO run).

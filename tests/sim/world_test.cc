@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/sim/plaza_fixture.h"
+#include "tests/temp_dir_test.h"
 
 namespace footfall {
 namespace {
@@ -23,10 +24,7 @@ pedestrian_flows:
 )";
 
 std::filesystem::path WorkDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("footfall_world_test_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return ProcessTempDir("world_test", name);
 }
 
 // Samples every agent at the evaluation times k * dt for k = 0..n.
