@@ -102,7 +102,8 @@ struct CuiFusionConfig {
   /// loses depth. Measured on exhibition_hall, 600 s (docs/cui.md): with the
   /// paper's, 118 of the 127 frames in which the fused track strayed 0.6 m or
   /// more from a person in the camera's view were off along the line of
-  /// sight; with this, the fusion's fragmentations fell from 204 to 185.
+  /// sight; with this, the fusion's fragmentations fell from 204 to 185. The
+  /// vision-only variant (cui_vision) keeps the paper's noise whatever this says.
   bool vision_noise_from_image{true};
   /// Paper: after fusion, the laser result's confidence is
   /// P_L = exp(-|X_L - X*|^2 / (2 sigma^2)); sigma is not given. Chosen: 0.3 m,

@@ -203,9 +203,14 @@ std::optional<Eigen::Vector2d> CuiFusionTracker::FreeFeetNear(
 
 // The shape of a vision result's noise on the ground at `ground_W`
 // (CuiFusionConfig::vision_noise_from_image): J J^T scaled to a smallest
-// eigenvalue of 1, so that across the line of sight it is the paper's.
+// eigenvalue of 1, so that across the line of sight it is the paper's. Only
+// where the laser can fix the distance: in the vision-only variant nothing
+// else does, and a filter that trusts vision little along the line of sight
+// drifts along it (scenarios/ci_crowd: MOTA 0.186 -> 0.051, docs/cui.md).
 Eigen::Matrix2d CuiFusionTracker::VisionNoiseShape(const Eigen::Vector2d& ground_W) const {
-  if (!config_.vision_noise_from_image) return Eigen::Matrix2d::Identity();
+  if (!config_.vision_noise_from_image || sources_ == CuiFusionSources::kVisionOnly) {
+    return Eigen::Matrix2d::Identity();
+  }
   const std::optional<BodyEllipse> e =
       ComputeBodyEllipse(camera_, ground_W, config_.body_height_m, config_.body_width_m);
   if (!e) return Eigen::Matrix2d::Identity();
