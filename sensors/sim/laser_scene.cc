@@ -450,14 +450,30 @@ void SetLane(RTCRayHit16& p, int i, const RTCRayHit& rh) {
   p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
 }
 
-// What a cast found in lane i, into `rh` (ray and hit as after rtcIntersect1).
-void GetLane(const RTCRayHit16& p, int i, RTCRayHit* rh) {
-  rh->ray.tfar = p.ray.tfar[i];
-  rh->hit.geomID = p.hit.geomID[i];
-  rh->hit.primID = p.hit.primID[i];
-  rh->hit.Ng_x = p.hit.Ng_x[i];
-  rh->hit.Ng_y = p.hit.Ng_y[i];
-  rh->hit.Ng_z = p.hit.Ng_z[i];
+// Lane i of a packet, ray and hit, as rtcIntersect1 would have left it.
+RTCRayHit Lane(const RTCRayHit16& p, int i) {
+  RTCRayHit rh;
+  rh.ray.org_x = p.ray.org_x[i];
+  rh.ray.org_y = p.ray.org_y[i];
+  rh.ray.org_z = p.ray.org_z[i];
+  rh.ray.dir_x = p.ray.dir_x[i];
+  rh.ray.dir_y = p.ray.dir_y[i];
+  rh.ray.dir_z = p.ray.dir_z[i];
+  rh.ray.time = p.ray.time[i];
+  rh.ray.mask = p.ray.mask[i];
+  rh.ray.id = p.ray.id[i];
+  rh.ray.flags = p.ray.flags[i];
+  rh.ray.tnear = p.ray.tnear[i];
+  rh.ray.tfar = p.ray.tfar[i];
+  rh.hit.geomID = p.hit.geomID[i];
+  rh.hit.primID = p.hit.primID[i];
+  rh.hit.instID[0] = p.hit.instID[0][i];
+  rh.hit.Ng_x = p.hit.Ng_x[i];
+  rh.hit.Ng_y = p.hit.Ng_y[i];
+  rh.hit.Ng_z = p.hit.Ng_z[i];
+  rh.hit.u = p.hit.u[i];
+  rh.hit.v = p.hit.v[i];
+  return rh;
 }
 
 // The rays' casts against the static scene as one packet, into `packet`.
@@ -521,11 +537,7 @@ void LaserScene::CastPacket(std::span<const SceneRay> rays, std::span<TrueHit> h
   const int n = static_cast<int>(rays.size());
   alignas(64) RTCRayHit16 packet;
   CastStaticLanes(s.static_scene, rays, &packet);
-  for (int i = 0; i < n; ++i) {
-    RTCRayHit rh = NewRayHit(rays[i], 0.0f);
-    GetLane(packet, i, &rh);
-    hits[i] = s.StaticHit(rays[i], rh);
-  }
+  for (int i = 0; i < n; ++i) hits[i] = s.StaticHit(rays[i], Lane(packet, i));
   if (s.visits.empty()) return;
   for (int i = 0; i < n; ++i) s.CastVisits(rays[i], &hits[i]);
 }

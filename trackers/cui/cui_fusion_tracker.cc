@@ -1,6 +1,7 @@
 #include "trackers/cui/cui_fusion_tracker.h"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -182,23 +183,29 @@ void CuiFusionTracker::Step(const CameraImage& image, const LaserFrame& laser) {
   last_step_s_ = t_s;
 }
 
-// The mean of the one or two feet nearest `p_W` within free_foot_gate_m.
+// The mean of the one or two feet nearest `p_W` within free_foot_gate_m (of
+// equally near ones the first, in the laser's order: deterministic).
 std::optional<Eigen::Vector2d> CuiFusionTracker::FreeFeetNear(
     const std::vector<Eigen::Vector2d>& feet_W, const Eigen::Vector2d& p_W) const {
-  std::vector<std::pair<double, Eigen::Vector2d>> near;
+  const Eigen::Vector2d* nearest = nullptr;
+  const Eigen::Vector2d* second = nullptr;
+  double nearest_m = std::numeric_limits<double>::infinity(), second_m = nearest_m;
   for (const Eigen::Vector2d& f : feet_W) {
     const double d_m = (f - p_W).norm();
-    if (d_m <= config_.free_foot_gate_m) near.emplace_back(d_m, f);
+    if (d_m > config_.free_foot_gate_m) continue;
+    if (d_m < nearest_m) {
+      second = nearest;
+      second_m = nearest_m;
+      nearest = &f;
+      nearest_m = d_m;
+    } else if (d_m < second_m) {
+      second = &f;
+      second_m = d_m;
+    }
   }
-  if (near.empty()) return std::nullopt;
-  // By distance, then position: deterministic.
-  std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first < b.first
-                              : std::make_pair(a.second.x(), a.second.y()) <
-                                    std::make_pair(b.second.x(), b.second.y());
-  });
-  if (near.size() == 1) return near[0].second;
-  return Eigen::Vector2d(0.5 * (near[0].second + near[1].second));
+  if (!nearest) return std::nullopt;
+  if (!second) return *nearest;
+  return Eigen::Vector2d(0.5 * (*nearest + *second));
 }
 
 // The shape of a vision result's noise on the ground at `ground_W`
