@@ -6,6 +6,6 @@
 tolerance: {mota: 0.01, id_switches: 0, idf1: 0.01}
 cases:
   - {scenario: crossing, tracker: cui_laser, mota: 0.5992, id_switches: 1, idf1: 0.736}
-  - {scenario: square, tracker: sdat, mota: 0.9063, id_switches: 0, idf1: 0.9508}
+  - {scenario: square, tracker: sdat, mota: 0.9297, id_switches: 0, idf1: 0.9636}
   - {scenario: occlusion, tracker: cui_laser, mota: 0.9238, id_switches: 0, idf1: 0.9608}
   - {scenario: occlusion, tracker: cui_fusion, mota: 0.9273, id_switches: 0, idf1: 0.9626}

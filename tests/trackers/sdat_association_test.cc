@@ -195,6 +195,26 @@ TEST(SelectLinksTest, ALinkFromATrajectoryThatWouldBeDroppedGainsLess) {
   EXPECT_TRUE(SelectLinks({{1, 0, -50.0}}, {-200.0, 60.0}).empty());
 }
 
+// A person's track can continue into their own tracklet of the next window
+// (0: 430 points, energy -210 on its own) or into a fragment of 46 points
+// their tracklet left beside it (1: energy +145 on its own, dropped unless
+// linked); the person sped up, so the link to the fragment is the smoother
+// (-116 against -43). By dE the fragment wins and the person's tracklet
+// begins a new track; counting that the fragment is dropped without the
+// link, it gains -116 + 145 > 0 and the person's track takes their
+// tracklet. A fragment that is the one continuation keeps its link.
+TEST(SelectLinksTest, ALinkToAFragmentGainsLessWhenThereIsAnAlternative) {
+  const std::vector<Link> candidates = {{0, 0, -43.0}, {0, 1, -116.0}};
+  ASSERT_EQ(SelectLinks(candidates, {-300.0}).at(0).to, 1);
+  const std::vector<Link> chosen = SelectLinks(candidates, {-300.0}, {-210.0, 145.0});
+  ASSERT_EQ(chosen.size(), 1u);
+  EXPECT_EQ(chosen[0].to, 0);
+  EXPECT_DOUBLE_EQ(chosen[0].delta_energy, -43.0);
+  const std::vector<Link> alone = SelectLinks({{0, 1, -116.0}}, {-300.0}, {-210.0, 145.0});
+  ASSERT_EQ(alone.size(), 1u);
+  EXPECT_EQ(alone[0].to, 1);
+}
+
 // A trajectory from tracklets in order: control points at their ends, the
 // first at the first's start (consecutive tracklets share their ends).
 SdatTrajectory Joined(const std::vector<const Tracklet*>& pieces) {
@@ -270,7 +290,37 @@ TEST(SemiGlobalTest, RelinksAConsecutivePairOnceTheNewTrackletsEndIsShared) {
   EXPECT_NEAR(links[0].merged_W.y(), 0.0, 0.02);
   config.gap_relink_consecutive = false;
   config.gap_drop_last_tracklet = false;
+  config.gap_drop_first_tracklet = false;
   EXPECT_TRUE(SemiGlobalCandidates(3, ends, starts, SdatEnergy{config}, {}).empty());
+}
+
+// A walker at 1.2 m/s along y = 0, tracked until 1 s, lost in window 2 and
+// found again in window 3 by a tracklet that starts 0.6 m to the side, at
+// (1.8, 0.6), as when the person comes out from behind another, and meets the
+// line at (2.4, 0) at 2 s. The straight piece to that start kinks twice, 75 *
+// (1.2 + 2.4) m/s = 270 of smoothness: no gap link. Without its first
+// tracklet the new trajectory starts at (2.4, 0), and the piece from (1.2, 0)
+// runs straight on: -150 of lambda_traj, +60 of density over the 1 s gap,
+// and dropping the tracklet gives up its dE (+100) and the smoothness at its
+// end (150 * 0.6 = -90); its 12 inliers within r_out of the straight piece
+// count as the gap's (-8.9 by Eq. 5). Off: nothing.
+TEST(SemiGlobalTest, DropsAStrayFirstTrackletToBridgeAGap) {
+  const Tracklet t0 = Piece(0, {0.0, 0.0}, {0.6, 0.0});
+  const Tracklet t1 = Piece(1, {0.6, 0.0}, {1.2, 0.0});
+  const Tracklet stray = Piece(3, {1.8, 0.6}, {2.4, 0.0});
+  const Tracklet y1 = Piece(4, {2.4, 0.0}, {3.0, 0.0});
+  const SdatTrajectory x = Joined({&t0, &t1});
+  const SdatTrajectory y = Joined({&stray, &y1});
+  const std::vector<OpenTrajectory> ends = {{.trajectory = &x, .last = &t1, .before_last = &t0}};
+  const std::vector<OpenTrajectory> starts = {{.trajectory = &y, .first = &stray}};
+  SdatConfig config;
+  const std::vector<Link> links = SemiGlobalCandidates(4, ends, starts, SdatEnergy{config}, {});
+  ASSERT_EQ(links.size(), 1u);
+  EXPECT_EQ(links[0].kind, LinkKind::kGapDroppingFirst);
+  EXPECT_LT(links[0].delta_energy, -86.0);
+  EXPECT_GT(links[0].delta_energy, -92.0);
+  config.gap_drop_first_tracklet = false;
+  EXPECT_TRUE(SemiGlobalCandidates(4, ends, starts, SdatEnergy{config}, {}).empty());
 }
 
 }  // namespace

@@ -16,13 +16,16 @@ NearestPointConfig PaperValues() {
   return config;
 }
 
-// 21 sweeps at 10 Hz of one return each, at t = k / 10 + 0.05; in the sweeps
-// listed in `present` the return lies at (5, 0, 1), in the others 100 m away
-// (within no one's radius). Returns whether sweep 10's return is moving.
-bool MiddleIsMoving(const std::set<int>& present, const NearestPointConfig& config = PaperValues()) {
+// `count` sweeps at 10 Hz of one return each, at t = k / 10 + 0.05; in the sweeps
+// listed in `present` the return lies at (5, 0, 1), range 5 m, in the others
+// 100 m away (within no one's radius), at the same range or, in the sweeps of
+// `in_front`, at 2 m (something between the scanner and (5, 0, 1)). Returns
+// whether sweep `index`'s return is moving.
+bool IsMoving(const std::set<int>& present, const NearestPointConfig& config, int index,
+              int count, const std::set<int>& in_front = {}) {
   NearestPointDetector detector(config, 1000.0);
   std::vector<LabelledSweep> out;
-  for (int k = 0; k <= 20; ++k) {
+  for (int k = 0; k < count; ++k) {
     LaserSweep s;
     s.index = k;
     s.num_lasers = 1;
@@ -31,15 +34,20 @@ bool MiddleIsMoving(const std::set<int>& present, const NearestPointConfig& conf
     LaserReturn r;
     r.t_s = 0.1 * k + 0.05;
     r.has_return = true;
-    r.range_m = 5.0;
+    r.range_m = in_front.count(k) ? 2.0 : 5.0;
     r.p_W = present.count(k) ? Eigen::Vector3d(5, 0, 1) : Eigen::Vector3d(100 + k, 0, 1);
     s.returns.push_back(r);
     for (LabelledSweep& l : detector.Add(s)) out.push_back(std::move(l));
   }
   for (LabelledSweep& l : detector.Flush()) out.push_back(std::move(l));
-  EXPECT_EQ(out.size(), 21u);
-  EXPECT_EQ(out[10].sweep.index, 10);
-  return out[10].moving[0];
+  EXPECT_EQ(out.size(), static_cast<std::size_t>(count));
+  EXPECT_EQ(out[index].sweep.index, index);
+  return out[index].moving[0];
+}
+
+bool MiddleIsMoving(const std::set<int>& present,
+                    const NearestPointConfig& config = PaperValues()) {
+  return IsMoving(present, config, 10, 21);
 }
 
 // Eq. 1 at the paper's values: neighbours count only when sz / sp = 0.333 s
@@ -61,6 +69,43 @@ TEST(NearestPointDetectorTest, CountsNeighboursOnlyInTheWindowOfEquationOne) {
   // before: static.
   EXPECT_TRUE(MiddleIsMoving({6, 10, 15}, NearestPointConfig{}));
   EXPECT_FALSE(MiddleIsMoving({2, 3, 10}, NearestPointConfig{}));
+}
+
+// static_min_each_side, at the default sp (window 0.667-1.167 s), 31 sweeps,
+// the return of sweep 15: a walker who follows another along the same path
+// 0.7-0.8 s behind finds the leader's returns where they stand only before
+// them; static surface is there on both sides. A half needs no neighbour
+// where something stood in front of the return all through it, nor where the
+// capture has not seen it whole (its first and last 1.167 s).
+TEST(NearestPointDetectorTest, EachHalfOfTheWindowTellsAFollowerFromStaticSurface) {
+  NearestPointConfig paper, one, two;
+  paper.static_min_each_side = 0;
+  two.static_min_each_side = 2;
+  ASSERT_EQ(one.static_min_each_side, 1);
+  std::set<int> all;
+  for (int k = 0; k < 31; ++k) all.insert(k);
+  const auto moving = [&](const std::set<int>& present, const NearestPointConfig& config,
+                          int index = 15, const std::set<int>& in_front = {}) {
+    return IsMoving(present, config, index, 31, in_front);
+  };
+  EXPECT_FALSE(moving({7, 8, 15}, paper)) << "the two halves together";
+  EXPECT_TRUE(moving({7, 8, 15}, one)) << "a follower";
+  EXPECT_TRUE(moving({15, 22, 23}, one)) << "a leader";
+  EXPECT_FALSE(moving({7, 8, 15, 22, 23}, one));
+  EXPECT_FALSE(moving(all, one));
+  EXPECT_FALSE(moving({7, 15, 23}, one)) << "one neighbour a side";
+  EXPECT_TRUE(moving({7, 15, 23}, two));
+  // Sweeps 4-8 are the half before: with the point gone there it is moving;
+  // with something in front of it there, the half after decides.
+  std::set<int> hidden = all;
+  for (int k = 4; k <= 8; ++k) hidden.erase(k);
+  EXPECT_TRUE(moving(hidden, one));
+  EXPECT_FALSE(moving(hidden, one, 15, {4, 5, 6, 7, 8}));
+  EXPECT_TRUE(moving(hidden, one, 15, {4, 5, 6, 7})) << "seen in sweep 8, absent";
+  EXPECT_FALSE(moving(all, one, 2)) << "the capture's start: the half after alone";
+  EXPECT_TRUE(moving({0, 1, 2}, one, 2));
+  EXPECT_FALSE(moving(all, one, 28)) << "the capture's end: the half before alone";
+  EXPECT_TRUE(moving({28, 29, 30}, one, 28));
 }
 
 TEST(NearestPointDetectorTest, HandsBackEverySweepInOrderOnceItsWindowHasArrived) {

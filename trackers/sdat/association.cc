@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <utility>
 
 #include "base/check.h"
@@ -144,12 +145,15 @@ std::vector<Link> SemiGlobalCandidates(int c, const std::vector<OpenTrajectory>&
                                                                  : std::nullopt);
   }
   std::map<std::pair<int, int>, Link> best;
+  const auto keep = [&](const Link& link) {
+    const auto [it, inserted] = best.emplace(std::pair(link.from, link.to), link);
+    if (!inserted && link.delta_energy < it->second.delta_energy) it->second = link;
+  };
   const auto add = [&](std::size_t from, const std::vector<Link>& links, LinkKind kind) {
     for (Link link : links) {
       link.from = static_cast<int>(from);
       link.kind = kind;
-      const auto [it, inserted] = best.emplace(std::pair(link.from, link.to), link);
-      if (!inserted && link.delta_energy < it->second.delta_energy) it->second = link;
+      keep(link);
     }
   };
   for (std::size_t i = 0; i < ends.size(); ++i) {
@@ -184,6 +188,30 @@ std::vector<Link> SemiGlobalCandidates(int c, const std::vector<OpenTrajectory>&
           LinkKind::kGapDroppingLast);
     }
   }
+  if (config.gap_drop_first_tracklet) {
+    std::vector<const SdatTrajectory*> end_trajectories;
+    for (const OpenTrajectory& e : ends) end_trajectories.push_back(e.trajectory);
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      const SdatTrajectory& y = *starts[k].trajectory;
+      const Tracklet& first = *starts[k].first;
+      if (y.tracklets.size() < 2 || y.t_s.size() < 3 || y.t_s[1] != first.t_end_s) continue;
+      // A gap link reads only a start's first two control points and window.
+      const SdatTrajectory trimmed{.t_s = {y.t_s[1], y.t_s[2]},
+                                   .p_W = {y.p_W[1], y.p_W[2]},
+                                   .tracklets = {},
+                                   .first_window = first.window + 1,
+                                   .last_window = y.last_window,
+                                   .energy = y.energy};
+      std::vector<SpaceTimePoint> freed = gap_points;
+      freed.insert(freed.end(), first.inliers.begin(), first.inliers.end());
+      const std::vector<double> cost(ends.size(), DropFirstTrackletCost(y, first, energy));
+      for (Link link : GapLinkCandidates(end_trajectories, {&trimmed}, energy, freed, cost)) {
+        link.to = static_cast<int>(k);
+        link.kind = LinkKind::kGapDroppingFirst;
+        keep(link);
+      }
+    }
+  }
   std::vector<Link> links;
   for (const auto& [pair, link] : best) links.push_back(link);
   return links;
@@ -193,6 +221,11 @@ double DropLastTrackletCost(const SdatTrajectory& x, const Tracklet& last,
                             const SdatEnergy& energy) {
   const std::size_t n = x.t_s.size();
   return -last.delta_energy - energy.SmoothnessTerm(x.p_W[n - 3], x.p_W[n - 2], x.p_W[n - 1]);
+}
+
+double DropFirstTrackletCost(const SdatTrajectory& y, const Tracklet& first,
+                             const SdatEnergy& energy) {
+  return -first.delta_energy - energy.SmoothnessTerm(y.p_W[0], y.p_W[1], y.p_W[2]);
 }
 
 namespace {
@@ -234,11 +267,19 @@ std::vector<std::vector<int>> ConflictComponents(const std::vector<Link>& candid
 }  // namespace
 
 std::vector<Link> SelectLinks(const std::vector<Link>& candidates,
-                              const std::vector<double>& from_energy) {
+                              const std::vector<double>& from_energy,
+                              const std::vector<double>& to_energy) {
   std::vector<Link> gaining;
   std::map<std::pair<int, int>, double> own;
+  std::set<int> has_kept_alternative;  // from: a candidate to a tracklet kept on its own
   for (const Link& link : candidates) {
-    const double gain = link.delta_energy + std::max(0.0, from_energy.at(link.from));
+    if (!to_energy.empty() && to_energy.at(link.to) < 0.0) has_kept_alternative.insert(link.from);
+  }
+  for (const Link& link : candidates) {
+    double gain = link.delta_energy + std::max(0.0, from_energy.at(link.from));
+    if (!to_energy.empty() && has_kept_alternative.count(link.from)) {
+      gain += std::max(0.0, to_energy.at(link.to));
+    }
     if (gain < 0.0) {
       gaining.push_back(link);
       gaining.back().delta_energy = gain;

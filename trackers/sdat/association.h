@@ -13,6 +13,7 @@ enum class LinkKind {
   kConsecutive,       ///< Tracklets of consecutive windows meet at merged_W.
   kGap,               ///< A straight piece across the empty windows between them.
   kGapDroppingLast,   ///< The same from `from` without its last tracklet.
+  kGapDroppingFirst,  ///< The same to `to` without its first tracklet.
 };
 
 /// A candidate connection of `from` (a tracklet or trajectory that ends) to
@@ -96,12 +97,17 @@ struct OpenTrajectory {
 ///    it in the next window, at the extra cost of the dropped tracklet's
 ///    terms of Eq. 6 (-dE at extraction) less the smoothness at its start,
 ///    its inliers counted among the gap's unexplained points;
+///  - kGapDroppingFirst (gap_drop_first_tracklet): a gap link to the start
+///    without its first tracklet, when the second continued it in window c,
+///    for ends in c - 2 - max_gap_windows .. c - 2, at the extra cost of the
+///    dropped tracklet's terms of Eq. 6 less the smoothness at its end, its
+///    inliers counted among the gap's unexplained points;
 ///  - kConsecutive (gap_relink_consecutive): for ends in c - 2, the
 ///    consecutive link to the start's first tracklet again
 ///    (ConsecutiveLinkCandidates, with the smoothness at that tracklet's end).
 /// `gap_points` are the unexplained moving points of windows
-/// c - 1 - max_gap_windows .. c - 2. Links index `ends` (from) and `starts`
-/// (to), sorted by (from, to).
+/// c - 1 - max_gap_windows .. c - 1 (each link counts those of its own gap).
+/// Links index `ends` (from) and `starts` (to), sorted by (from, to).
 std::vector<Link> SemiGlobalCandidates(int c, const std::vector<OpenTrajectory>& ends,
                                        const std::vector<OpenTrajectory>& starts,
                                        const SdatEnergy& energy,
@@ -112,6 +118,11 @@ std::vector<Link> SemiGlobalCandidates(int c, const std::vector<OpenTrajectory>&
 /// does the smoothness at its start. @pre x has three or more control points.
 double DropLastTrackletCost(const SdatTrajectory& x, const Tracklet& last,
                             const SdatEnergy& energy);
+
+/// The same for dropping its first tracklet `first`: its own terms and the
+/// smoothness at its end leave. @pre y has three or more control points.
+double DropFirstTrackletCost(const SdatTrajectory& y, const Tracklet& first,
+                             const SdatEnergy& energy);
 
 /// The best compatible set of links: a maximum-weight clique (Cliquer) of the
 /// graph with one vertex per candidate, weighted by its energy reduction, and
@@ -134,8 +145,12 @@ std::vector<Link> SelectLinks(const std::vector<Link>& candidates);
 /// cheaper, and the person's track ends there (an identity switch). Only
 /// candidates that still gain are selected; the chosen links keep their own
 /// dE (the change of Eq. 6 they make to the trajectory).
+/// The same for `to_energy` (if given; count_starting_energy): a candidate to
+/// a tracklet of positive energy gains dE plus that energy, but only when its
+/// `from` has another candidate to a tracklet of negative energy.
 std::vector<Link> SelectLinks(const std::vector<Link>& candidates,
-                              const std::vector<double>& from_energy);
+                              const std::vector<double>& from_energy,
+                              const std::vector<double>& to_energy = {});
 
 inline constexpr double kWeightPerEnergy = 100.0;
 /// Points tried along x_b x_k by endpoint_merge "least_energy", ends included.

@@ -1,6 +1,7 @@
 #include "trackers/sdat/nearest_point.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -31,6 +32,7 @@ struct NearestPointDetector::Indexed {
   LaserSweep sweep;
   std::vector<std::int32_t> point_of_return;  // -1: not considered
   Cloud cloud;
+  std::vector<double> range_m;  // by point
   std::unique_ptr<Tree> tree;
   // The point of each (laser, azimuth cell), -1 where none: the range image
   // of a static sensor, for the shortcut in Label().
@@ -109,6 +111,7 @@ std::vector<LabelledSweep> NearestPointDetector::Add(LaserSweep sweep) {
     }
     indexed->cloud.p_W.push_back(r.p_W);
     indexed->cloud.t_s.push_back(r.t_s);
+    indexed->range_m.push_back(r.range_m);
   }
   indexed->sweep = std::move(sweep);
   Indexed* added = indexed.get();
@@ -175,6 +178,41 @@ LabelledSweep NearestPointDetector::Label(std::size_t k) const {
     }
   }
   const double radius2 = config_.neighbour_radius_m * config_.neighbour_radius_m;
+  // static_min_each_side: what each half of the window needs, before and
+  // after (sweeps do not overlap, so each other sweep lies in one half); a
+  // half the capture has not seen whole needs none.
+  const int total = config_.static_min_neighbours;
+  const bool before_seen = sweeps_.front()->sweep.t_start_s <= target.sweep.t_start_s - gap_max_s;
+  const bool after_seen = sweeps_.back()->sweep.t_end_s >= target.sweep.t_end_s + gap_max_s;
+  const int each = config_.static_min_each_side;
+  const std::array<int, 2> each_needed = {before_seen ? each : 0, after_seen ? each : 0};
+  std::vector<int> half_of;  // by entry of `others`: 0 before the target, 1 after
+  for (const Indexed* s : others) {
+    half_of.push_back(s->sweep.t_start_s < target.sweep.t_start_s ? 0 : 1);
+  }
+  // The sweeps of `half` in the window in which return i could have been
+  // seen again: its laser's firings near its azimuth (the shortcut's two
+  // cells; firing times taken as the target's shifted by the sweeps' starts)
+  // met its depth or beyond, or nothing, rather than only something in front
+  // of it (neighbour_radius_m nearer).
+  const auto clear_sweeps = [&](int half, std::size_t i) {
+    const std::int32_t p = target.point_of_return[i];
+    const LaserReturn& r = target.sweep.returns[i];
+    const int cell = Indexed::Cell(r.azimuth_deg);
+    const double front_m = target.range_m[p] - config_.neighbour_radius_m;
+    int clear = 0;
+    for (std::size_t j = 0; j < others.size(); ++j) {
+      const double gap = std::abs(others[j]->sweep.t_start_s - target.sweep.t_start_s);
+      if (half_of[j] != half || !(gap > gap_min_s && gap < gap_max_s)) continue;
+      bool in_front = false, behind = false;
+      for (int dc = -2; dc <= 2; ++dc) {
+        const std::int32_t n = others[j]->PointAt(r.beam, cell + dc);
+        if (n >= 0) (others[j]->range_m[n] < front_m ? in_front : behind) = true;
+      }
+      clear += behind || !in_front;
+    }
+    return clear;
+  };
   // Whether return i is moving: a function of the sweeps alone, so the returns
   // are labelled in parallel (in the caller's TBB arena) with the same result
   // whatever the thread count. One byte per return, as std::vector<bool> packs
@@ -191,25 +229,41 @@ LabelledSweep NearestPointDetector::Label(std::size_t k) const {
     // only when they are too few does the k-d tree count every neighbour.
     const LaserReturn& r = target.sweep.returns[i];
     const int cell = Indexed::Cell(r.azimuth_deg);
-    int found = 0;
-    for (const Indexed* s : others) {
-      for (int dc = -2; dc <= 2 && found < config_.static_min_neighbours; ++dc) {
+    std::array<int, 2> found = {0, 0};  // by half
+    // How many more neighbours a sweep of half h can usefully give.
+    const auto wanted = [&](int h) {
+      return std::max(total - found[0] - found[1], each_needed[h] - found[h]);
+    };
+    const auto done = [&] { return wanted(0) <= 0 && wanted(1) <= 0; };
+    for (std::size_t j = 0; j < others.size(); ++j) {
+      const Indexed* s = others[j];
+      const int h = half_of[j];
+      for (int dc = -2; dc <= 2 && wanted(h) > 0; ++dc) {
         const std::int32_t n = s->PointAt(r.beam, cell + dc);
         if (n < 0) continue;
         const double gap = std::abs(s->cloud.t_s[n] - t_s);
-        found += gap > gap_min_s && gap < gap_max_s && (s->cloud.p_W[n] - q).squaredNorm() < radius2;
+        found[h] +=
+            gap > gap_min_s && gap < gap_max_s && (s->cloud.p_W[n] - q).squaredNorm() < radius2;
       }
-      if (found >= config_.static_min_neighbours) return false;
+      if (done()) return false;
     }
-    found = 0;
-    for (const Indexed* s : others) {
-      WindowCounter counter(radius2, s->cloud.t_s, t_s, gap_min_s, gap_max_s,
-                            config_.static_min_neighbours - found);
-      s->tree->findNeighbors(counter, q.data(), nanoflann::SearchParams());
-      found += counter.count();
-      if (found >= config_.static_min_neighbours) return false;
+    found = {0, 0};
+    for (std::size_t j = 0; j < others.size(); ++j) {
+      const int h = half_of[j];
+      if (wanted(h) <= 0) continue;
+      WindowCounter counter(radius2, others[j]->cloud.t_s, t_s, gap_min_s, gap_max_s, wanted(h));
+      others[j]->tree->findNeighbors(counter, q.data(), nanoflann::SearchParams());
+      found[h] += counter.count();
+      if (done()) return false;
     }
-    return true;
+    if (found[0] + found[1] < total) return true;
+    // A half asks no more neighbours than it had sweeps that could see the
+    // return: where someone stood in front of it (a person passing between
+    // the scanner and a wall), static surface leaves no neighbour.
+    for (int h = 0; h < 2; ++h) {
+      if (found[h] < each_needed[h] && found[h] < clear_sweeps(h, i)) return true;
+    }
+    return false;
   };
   std::vector<char> moving(target.sweep.returns.size(), 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, moving.size(), kReturnsPerTask),

@@ -13,7 +13,9 @@ namespace footfall {
 /// NearestPointConfig). A return at time t is static when at least
 /// static_min_neighbours returns of other sweeps lie within neighbour_radius_m
 /// of it (3D, world frame) with firing times T in the window of Eq. 1,
-/// sz/sp < |T - t| < sz/sp + dt, both before and after t; else it is moving.
+/// sz/sp < |T - t| < sz/sp + dt, before and after t (static_min_each_side of
+/// them in each half, where the capture has seen it and something could
+/// have been seen there); else it is moving.
 /// Each sweep gets a k-d tree (nanoflann) of its returns.
 ///
 /// Streaming: Add() keeps the sweeps the window needs and hands back each

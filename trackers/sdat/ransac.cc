@@ -1,5 +1,6 @@
 #include "trackers/sdat/ransac.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -94,12 +95,14 @@ class Extractor {
     return sum;
   }
 
-  // Least-squares line x(t) through the inliers, as a segment over the window.
-  bool Refit(const Segment& s, Segment* out) const {
+  // Least-squares line x(t) through the points for_each(visit) visits (it
+  // calls visit(i) for each), as a segment over the window.
+  template <class ForEach>
+  bool LeastSquaresLine(ForEach for_each, Segment* out) const {
     double n = 0, st = 0, stt = 0;
     Eigen::Vector2d sp(0, 0), stp(0, 0);
     const double tm = 0.5 * (w_.t_begin_s + w_.t_end_s);
-    ForEachNear(s, [&](int i, double) {
+    for_each([&](int i) {
       const double t = w_.points[i].t_s - tm;
       n += 1;
       st += t;
@@ -114,12 +117,20 @@ class Extractor {
     const double half = 0.5 * (w_.t_end_s - w_.t_begin_s);
     out->begin_W = mid - half * velocity;
     out->end_W = mid + half * velocity;
+    return true;
+  }
+
+  // The least-squares line through the inliers of s, scored.
+  bool Refit(const Segment& s, Segment* out) const {
+    const auto inliers = [&](auto visit) { ForEachNear(s, [&](int i, double) { visit(i); }); };
+    if (!LeastSquaresLine(inliers, out)) return false;
     out->delta_energy = Score(*out);
     return true;
   }
 
   std::vector<Tracklet> Run(std::mt19937_64& rng) {
-    std::vector<Tracklet> found;
+    std::vector<Segment> segments;
+    std::vector<std::vector<int>> inliers;  // indices into w_.points, by segment
     const double first_end_s = w_.t_begin_s + w_.scan_period_s;
     const double last_begin_s = w_.t_end_s - w_.scan_period_s;
     std::vector<int> seeds_a;
@@ -128,7 +139,7 @@ class Extractor {
     }
     const double reach_m = c_.max_speed_mps * (w_.t_end_s - w_.t_begin_s);
     std::vector<int> seeds_b;
-    while (static_cast<int>(found.size()) < c_.ransac_max_tracklets) {
+    while (static_cast<int>(segments.size()) < c_.ransac_max_tracklets) {
       std::erase_if(seeds_a, [&](int i) { return !alive_[i]; });
       if (seeds_a.empty()) break;
       Segment best;
@@ -166,25 +177,148 @@ class Extractor {
         best = refit;
       }
       if (!(best.delta_energy < 0.0)) break;
-      Tracklet t{.window = w_.index,
-                 .t_begin_s = w_.t_begin_s,
-                 .t_end_s = w_.t_end_s,
-                 .begin_W = best.begin_W,
-                 .end_W = best.end_W,
-                 .delta_energy = best.delta_energy,
-                 .inliers = {},
-                 .num_inliers = 0,
-                 .track_id = 0};
-      std::vector<int> taken;
+      std::vector<int>& taken = inliers.emplace_back();
       ForEachNear(best, [&](int i, double) { taken.push_back(i); });
-      for (int i : taken) {
-        t.inliers.push_back(w_.points[i]);
-        alive_[i] = false;
-      }
+      for (int i : taken) alive_[i] = false;
+      segments.push_back(best);
+    }
+    if (c_.ransac_swap_ends) SwapEnds(&segments, &inliers);
+    std::vector<Tracklet> found;
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      Tracklet& t = found.emplace_back(Tracklet{.window = w_.index,
+                                                .t_begin_s = w_.t_begin_s,
+                                                .t_end_s = w_.t_end_s,
+                                                .begin_W = segments[k].begin_W,
+                                                .end_W = segments[k].end_W,
+                                                .delta_energy = segments[k].delta_energy,
+                                                .inliers = {},
+                                                .num_inliers = 0,
+                                                .track_id = 0});
+      for (int i : inliers[k]) t.inliers.push_back(w_.points[i]);
       t.num_inliers = static_cast<int>(t.inliers.size());
-      found.push_back(std::move(t));
     }
     return found;
+  }
+
+  // ransac_swap_ends: pairs of tracklets that come within 2 r_out of each
+  // other try the other pairing of their ends, (a_begin, b_end) and (b_begin,
+  // a_end), each line refitted to the points nearer it; the pairing of lower
+  // energy over the points the two compete for is kept. Passes over all pairs
+  // in index order (deterministic) until one changes nothing.
+  void SwapEnds(std::vector<Segment>* segments, std::vector<std::vector<int>>* inliers) {
+    constexpr int kMaxPasses = 4;
+    for (int pass = 0; pass < kMaxPasses; ++pass) {
+      bool changed = false;
+      for (std::size_t a = 0; a < segments->size(); ++a) {
+        for (std::size_t b = a + 1; b < segments->size(); ++b) {
+          if (ClosestApproach((*segments)[a], (*segments)[b]) > 2.0 * c_.r_out_m) continue;
+          changed |= TrySwapEnds(&(*segments)[a], &(*segments)[b], &(*inliers)[a], &(*inliers)[b]);
+        }
+      }
+      if (!changed) break;
+    }
+  }
+
+  // The least distance between two tracklets at the same time in the window.
+  static double ClosestApproach(const Segment& a, const Segment& b) {
+    const Eigen::Vector2d d0 = a.begin_W - b.begin_W;
+    const Eigen::Vector2d dd = (a.end_W - b.end_W) - d0;
+    const double u = dd.squaredNorm() > 0.0 ? std::clamp(-d0.dot(dd) / dd.squaredNorm(), 0.0, 1.0)
+                                            : 0.0;
+    return (d0 + u * dd).norm();
+  }
+
+  double PointEnergyTo(const Segment& s, int i) const {
+    return e_.PointEnergy((w_.points[i].p_W - At(s, w_.points[i].t_s)).norm());
+  }
+
+  // Sum over `pool` of E(x_i) - E_m against the nearer of a and b; owner[k]
+  // is 0 (a), 1 (b) or -1 (beyond r_out of both).
+  double PairData(const Segment& a, const Segment& b, const std::vector<int>& pool,
+                  std::vector<int>* owner) const {
+    double sum = 0.0;
+    owner->assign(pool.size(), -1);
+    for (std::size_t k = 0; k < pool.size(); ++k) {
+      const double ea = PointEnergyTo(a, pool[k]), eb = PointEnergyTo(b, pool[k]);
+      const double e = std::min(ea, eb);
+      if (e >= c_.max_point_energy) continue;
+      (*owner)[k] = ea <= eb ? 0 : 1;
+      sum += e - c_.max_point_energy;
+    }
+    return sum;
+  }
+
+  // The least-squares line through the points of `pool` whose owner is `who`.
+  bool FitLine(const std::vector<int>& pool, const std::vector<int>& owner, int who,
+               Segment* out) const {
+    const auto owned = [&](auto visit) {
+      for (std::size_t k = 0; k < pool.size(); ++k) {
+        if (owner[k] == who) visit(pool[k]);
+      }
+    };
+    return LeastSquaresLine(owned, out);
+  }
+
+  // The swapped pairing, each line refitted to the points nearer it, if it
+  // explains the points the two compete for better than the pair as it is.
+  bool TrySwapEnds(Segment* a, Segment* b, std::vector<int>* inliers_a,
+                   std::vector<int>* inliers_b) {
+    const double duration_s = w_.t_end_s - w_.t_begin_s;
+    Segment sa{.begin_W = a->begin_W, .end_W = b->end_W};
+    Segment sb{.begin_W = b->begin_W, .end_W = a->end_W};
+    if (!e_.SpeedAllowed(sa.begin_W, sa.end_W, duration_s) ||
+        !e_.SpeedAllowed(sb.begin_W, sb.end_W, duration_s)) {
+      return false;
+    }
+    // What the two compete for: their inliers and the free points near the
+    // swapped lines (points near the current ones are inliers already).
+    std::vector<int> pool = *inliers_a;
+    pool.insert(pool.end(), inliers_b->begin(), inliers_b->end());
+    for (const Segment* s : {&sa, &sb}) {
+      ForEachNear(*s, [&](int i, double) { pool.push_back(i); });
+    }
+    std::sort(pool.begin(), pool.end());
+    pool.erase(std::unique(pool.begin(), pool.end()), pool.end());
+    std::vector<int> owner;
+    const double before = PairData(*a, *b, pool, &owner);
+    double after = PairData(sa, sb, pool, &owner);
+    for (int k = 0; k < c_.refine_iterations; ++k) {
+      Segment ra = sa, rb = sb;
+      if (!FitLine(pool, owner, 0, &ra) || !FitLine(pool, owner, 1, &rb) ||
+          !e_.SpeedAllowed(ra.begin_W, ra.end_W, duration_s) ||
+          !e_.SpeedAllowed(rb.begin_W, rb.end_W, duration_s)) {
+        break;
+      }
+      std::vector<int> refit_owner;
+      const double refit = PairData(ra, rb, pool, &refit_owner);
+      if (!(refit < after)) break;
+      sa = ra;
+      sb = rb;
+      after = refit;
+      owner = std::move(refit_owner);
+    }
+    // Two lines closer than r_out at some time would be one person's points
+    // split between two tracklets, which Eq. 5's flat core makes cheap: the
+    // swapped pair must stay two people. (Refitting the pair in its own
+    // pairing as a third choice cost more than it gave: polyterrasse, 300 s,
+    // re-fed, 42 -> 45 and 70 -> 79 ID switches.)
+    if (!(after < before) || ClosestApproach(sa, sb) < c_.r_out_m) return false;
+    inliers_a->clear();
+    inliers_b->clear();
+    const double density = e_.DensityTerm(duration_s);
+    sa.delta_energy = density;
+    sb.delta_energy = density;
+    for (std::size_t k = 0; k < pool.size(); ++k) {
+      const int i = pool[k];
+      alive_[i] = owner[k] < 0;
+      if (owner[k] < 0) continue;
+      Segment& s = owner[k] == 0 ? sa : sb;
+      (owner[k] == 0 ? *inliers_a : *inliers_b).push_back(i);
+      s.delta_energy += PointEnergyTo(s, i) - c_.max_point_energy;
+    }
+    *a = sa;
+    *b = sb;
+    return true;
   }
 
   void Unexplained(std::vector<SpaceTimePoint>* out) const {

@@ -30,6 +30,8 @@ struct ControlWindow {
 /// over the points left. The best segment is refined by least squares on its
 /// inliers (kept when that lowers dE), added when dE < 0, and its inliers
 /// (d < r_out) are removed; extraction stops when the best dE is not negative.
+/// Then, with ransac_swap_ends, close pairs of the tracklets found may exchange
+/// their far ends where that lowers Eq. 6 (docs/sdat.md, step 3).
 /// Deterministic for a given `rng` state. When `unexplained` is given, it
 /// receives the window's points that no tracklet took, in their input order.
 std::vector<Tracklet> ExtractTracklets(const ControlWindow& window, const SdatEnergy& energy,

@@ -8,6 +8,9 @@ void NearestPointConfig::Serialize(Archive& a) {
   a.Visit("min_gap_s", &min_gap_s, Positive());
   a.Visit("neighbour_radius_m", &neighbour_radius_m, Positive());
   a.Visit("static_min_neighbours", &static_min_neighbours, AtLeast(1));
+  a.Visit("static_min_each_side", &static_min_each_side, AtLeast(0));
+  a.Require(static_min_each_side <= static_min_neighbours,
+            "static_min_each_side must not exceed static_min_neighbours");
 }
 
 void MaxDistanceConfig::Serialize(Archive& a) {
@@ -32,14 +35,17 @@ void SdatConfig::Serialize(Archive& a) {
   a.Visit("ransac_samples", &ransac_samples, AtLeast(1));
   a.Visit("ransac_max_tracklets", &ransac_max_tracklets, AtLeast(1));
   a.Visit("refine_iterations", &refine_iterations, AtLeast(0));
+  a.Visit("ransac_swap_ends", &ransac_swap_ends);
   a.VisitChoice("endpoint_merge", &endpoint_merge, {"inlier_weighted", "midpoint", "least_energy"});
   a.Visit("max_link_distance_m", &max_link_distance_m, Positive());
   a.Visit("max_gap_windows", &max_gap_windows, AtLeast(0));
   a.Visit("gap_data_term", &gap_data_term);
   a.Visit("gap_data_bin_s", &gap_data_bin_s, Positive());
   a.Visit("gap_drop_last_tracklet", &gap_drop_last_tracklet);
+  a.Visit("gap_drop_first_tracklet", &gap_drop_first_tracklet);
   a.Visit("gap_relink_consecutive", &gap_relink_consecutive);
   a.Visit("count_ending_energy", &count_ending_energy);
+  a.Visit("count_starting_energy", &count_starting_energy);
   a.Visit("min_track_duration_s", &min_track_duration_s, NonNegative());
   a.Visit("min_track_displacement_m", &min_track_displacement_m, NonNegative());
   a.Visit("num_threads", &num_threads, AtLeast(0));

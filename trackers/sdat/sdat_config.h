@@ -40,6 +40,19 @@ struct NearestPointConfig {
   /// (chosen: 2, so that one stray return, e.g. another person passing the same
   /// spot, does not make a moving point static). @pre >= 1
   int static_min_neighbours{2};
+  /// Of those, how many each half of the window, before and after the return,
+  /// must hold at least (our addition; 0: the paper's two halves together).
+  /// Static surface is there both earlier and later; a walker who follows
+  /// another along the same path about sz / sp behind (a queue, a pair
+  /// catching up with another pair) finds the leader's returns where they
+  /// stand, but only in the half before, and with the halves together the
+  /// follower's returns were static and the follower lost for seconds. A half
+  /// asks no more than the sweeps in it that could have seen the return (its
+  /// laser met its depth there, or nothing, rather than something in front:
+  /// a person passing between the scanner and a wall leaves the wall no
+  /// neighbour), and none where the capture has not seen it whole (its first
+  /// and last sz / sp + dt). @pre 0 <= value <= static_min_neighbours
+  int static_min_each_side{1};
 
   double window_begin_s() const { return pedestrian_size_m / pedestrian_speed_mps; }
   double window_end_s() const { return window_begin_s() + min_gap_s; }
@@ -136,6 +149,16 @@ struct SdatConfig {
   /// r_in, so the refit is what moves the line to the centre of the body's
   /// points). @pre >= 0
   int refine_iterations{3};
+  /// After the greedy extraction, pairs of a window's tracklets that come
+  /// within 2 r_out of each other exchange their far ends when that lowers
+  /// Eq. 6 over the points the two explain (our addition, a better optimiser
+  /// of the paper's energy, not a change of it). Two people walking side by
+  /// side 0.5 m apart: the diagonal from one at t_c to the other at t_c+1
+  /// explains more points than a line through either (both bodies lie within
+  /// r_out of it mid-window), so the greedy extraction takes it first and
+  /// then the other diagonal, an X; the two parallel lines explain more
+  /// together. false: the paper's greedy extraction alone.
+  bool ransac_swap_ends{true};
   /// Where the endpoints x_b and x_k of two linked tracklets meet (Sec. 3.3.2):
   /// "least_energy" (default, our choice), "inlier_weighted" or "midpoint",
   /// the paper's (x_b + x_k) / 2. "inlier_weighted" is (n_b x_b + n_k x_k) /
@@ -186,6 +209,15 @@ struct SdatConfig {
   /// terms of Eq. 6 (-dE at extraction), saves the smoothness at its start,
   /// and its points count as the gap's unexplained points.
   bool gap_drop_last_tracklet{true};
+  /// The same at the other side (our addition): a semi-global link may also
+  /// reach a new trajectory as it would start without its first tracklet,
+  /// when the second continued it consecutively. The first tracklet is where
+  /// its person came back out of an occlusion, seen in part, and is often as
+  /// far off as a lost one (polyterrasse seed 2, 300 s: a start 0.3 m behind
+  /// its person made a 0.5 s gap kink by 1.2 m/s). Dropping it costs its own
+  /// terms of Eq. 6 (-dE at extraction), saves the smoothness at its end, and
+  /// its points count as the gap's unexplained points.
+  bool gap_drop_first_tracklet{true};
   /// Whether the semi-global pass also reconsiders the consecutive link it
   /// refused between a trajectory's last tracklet and a new trajectory's first
   /// (our addition). That link was weighed against the new tracklet's far end
@@ -201,6 +233,18 @@ struct SdatConfig {
   /// optimisation: such a trajectory is removed at the end unless linked).
   /// Off: by their dE alone, as each pair of windows in isolation.
   bool count_ending_energy{true};
+  /// The same at the other side of a consecutive link (our addition): when a
+  /// trajectory can continue into a tracklet that stands on its own (negative
+  /// energy) or into one that does not (a few dozen points a person's
+  /// tracklet left beside it), a link to the latter gains only what it brings
+  /// over that tracklet's being dropped, dE plus its positive energy. By dE
+  /// alone the smoother link to the fragment won whenever the person sped up
+  /// or turned, and the person's own tracklet began a new track (an identity
+  /// switch, and a duplicate track on the fragments). Only where such an
+  /// alternative exists: a weak tracklet that is a trajectory's one
+  /// continuation keeps its link (counted always, the tracks of people seen
+  /// in part broke: polyterrasse seed 1, 23 -> 42 ID switches, FN x 26).
+  bool count_starting_energy{true};
   /// Tracks shorter than this are dropped at the end (our addition, like the
   /// model-selection term it removes single-window pieces: a tracklet inside a
   /// passing car, a person glimpsed once). @pre >= 0

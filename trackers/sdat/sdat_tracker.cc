@@ -174,9 +174,14 @@ void SdatTracker::Associate(int c, std::vector<Tracklet> found,
         before.push_back(x.p_W.size() >= 3 ? std::optional(x.p_W[x.p_W.size() - 3])
                                            : std::nullopt);
       }
-      for (int k : previous_) starting.push_back(&tracklets_[k]);
-      for (const Link& link : SelectLinks(
-               ConsecutiveLinkCandidates(ending, before, starting, energy_), ending_energy)) {
+      std::vector<double> starting_energy;
+      for (int k : previous_) {
+        starting.push_back(&tracklets_[k]);
+        starting_energy.push_back(config_.count_starting_energy ? open_.at(k).energy : 0.0);
+      }
+      for (const Link& link :
+           SelectLinks(ConsecutiveLinkCandidates(ending, before, starting, energy_),
+                       ending_energy, starting_energy)) {
         Tracklet& a = tracklets_[current[link.from]];
         Tracklet& b = tracklets_[previous_[link.to]];
         const Eigen::Vector2d merged = link.merged_W;
@@ -236,10 +241,11 @@ void SdatTracker::LinkAcrossGaps(int c) {
     }
   }
   if (starts.empty() || ends.empty()) return;
-  // The unexplained points of the windows a gap can span: c - 1 - max_gap_windows .. c - 2.
+  // The unexplained points of the windows a gap can span: c - 1 - max_gap_windows .. c - 1
+  // (window c - 1 only when the start's first tracklet there is dropped).
   std::vector<SpaceTimePoint> gap_points;
   for (auto it = unexplained_.lower_bound(c - 1 - config_.max_gap_windows);
-       it != unexplained_.end() && it->first < c - 1; ++it) {
+       it != unexplained_.end() && it->first <= c - 1; ++it) {
     gap_points.insert(gap_points.end(), it->second.begin(), it->second.end());
   }
   const std::vector<Link> chosen =
@@ -254,6 +260,14 @@ void SdatTracker::LinkAcrossGaps(int c) {
       x.t_s.pop_back();
       x.p_W.pop_back();
       x.tracklets.pop_back();
+      trajectory_of_.erase(dropped);
+      ReleaseInliers(dropped);
+    } else if (link.kind == LinkKind::kGapDroppingFirst) {
+      const int dropped = y.tracklets.front();
+      y.energy += DropFirstTrackletCost(y, tracklets_[dropped], energy_);
+      y.t_s.erase(y.t_s.begin());
+      y.p_W.erase(y.p_W.begin());
+      y.tracklets.erase(y.tracklets.begin());
       trajectory_of_.erase(dropped);
       ReleaseInliers(dropped);
     } else if (link.kind == LinkKind::kConsecutive) {
