@@ -126,6 +126,30 @@ std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& en
   return links;
 }
 
+namespace {
+
+// Control points i and i + 1 of x as a trajectory of their own, as a gap link
+// reads it (only its first two or last two control points and windows).
+SdatTrajectory TwoControlPoints(const SdatTrajectory& x, std::size_t i, int first_window,
+                                int last_window) {
+  return {.t_s = {x.t_s[i], x.t_s[i + 1]},
+          .p_W = {x.p_W[i], x.p_W[i + 1]},
+          .tracklets = {},
+          .first_window = first_window,
+          .last_window = last_window,
+          .energy = x.energy};
+}
+
+// The gap's unexplained points and those of a tracklet a link drops.
+std::vector<SpaceTimePoint> WithInliers(const std::vector<SpaceTimePoint>& gap_points,
+                                        const Tracklet& dropped) {
+  std::vector<SpaceTimePoint> freed = gap_points;
+  freed.insert(freed.end(), dropped.inliers.begin(), dropped.inliers.end());
+  return freed;
+}
+
+}  // namespace
+
 std::vector<Link> SemiGlobalCandidates(int c, const std::vector<OpenTrajectory>& ends,
                                        const std::vector<OpenTrajectory>& starts,
                                        const SdatEnergy& energy,
@@ -173,15 +197,9 @@ std::vector<Link> SemiGlobalCandidates(int c, const std::vector<OpenTrajectory>&
     if (config.gap_drop_last_tracklet && before_last != nullptr && n >= 3 &&
         before_last->window + 1 == last.window && last.t_begin_s == x.t_s[n - 2] &&
         gap_in_reach(before_last->window)) {
-      // A gap link reads only an end's last two control points and window.
-      const SdatTrajectory trimmed{.t_s = {x.t_s[n - 3], x.t_s[n - 2]},
-                                   .p_W = {x.p_W[n - 3], x.p_W[n - 2]},
-                                   .tracklets = {},
-                                   .first_window = x.first_window,
-                                   .last_window = before_last->window,
-                                   .energy = x.energy};
-      std::vector<SpaceTimePoint> freed = gap_points;
-      freed.insert(freed.end(), last.inliers.begin(), last.inliers.end());
+      const SdatTrajectory trimmed =
+          TwoControlPoints(x, n - 3, x.first_window, before_last->window);
+      const std::vector<SpaceTimePoint> freed = WithInliers(gap_points, last);
       add(i,
           GapLinkCandidates({&trimmed}, start_trajectories, energy, freed,
                             {DropLastTrackletCost(x, last, energy)}),
@@ -195,15 +213,10 @@ std::vector<Link> SemiGlobalCandidates(int c, const std::vector<OpenTrajectory>&
       const SdatTrajectory& y = *starts[k].trajectory;
       const Tracklet& first = *starts[k].first;
       if (y.tracklets.size() < 2 || y.t_s.size() < 3 || y.t_s[1] != first.t_end_s) continue;
-      // A gap link reads only a start's first two control points and window.
-      const SdatTrajectory trimmed{.t_s = {y.t_s[1], y.t_s[2]},
-                                   .p_W = {y.p_W[1], y.p_W[2]},
-                                   .tracklets = {},
-                                   .first_window = first.window + 1,
-                                   .last_window = y.last_window,
-                                   .energy = y.energy};
-      std::vector<SpaceTimePoint> freed = gap_points;
-      freed.insert(freed.end(), first.inliers.begin(), first.inliers.end());
+      const SdatTrajectory trimmed = TwoControlPoints(y, 1, first.window + 1, y.last_window);
+      const std::vector<SpaceTimePoint> freed = WithInliers(gap_points, first);
+      // GapLinkCandidates takes one extra cost per end: here every end pays
+      // the same, the dropped first tracklet's.
       const std::vector<double> cost(ends.size(), DropFirstTrackletCost(y, first, energy));
       for (Link link : GapLinkCandidates(end_trajectories, {&trimmed}, energy, freed, cost)) {
         link.to = static_cast<int>(k);

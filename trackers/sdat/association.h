@@ -68,7 +68,8 @@ std::vector<Link> ConsecutiveLinkCandidates(
 /// lower dE, the others add nothing; each gap_data_bin_s of the gap (from its
 /// start) is credited at most its density term, lambda_track gap_data_bin_s.
 /// `end_costs`, if given, holds one more change of Eq. 6 per end that every
-/// link from it brings (a dropped last tracklet).
+/// link from it brings (a dropped last tracklet; or, all equal, the dropped
+/// first tracklet of the one start).
 /// @pre each trajectory has at least two control points.
 std::vector<Link> GapLinkCandidates(const std::vector<const SdatTrajectory*>& ends,
                                     const std::vector<const SdatTrajectory*>& starts,

@@ -1,6 +1,7 @@
 #include "trackers/sdat/ransac.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -232,20 +233,25 @@ class Extractor {
     return e_.PointEnergy((w_.points[i].p_W - At(s, w_.points[i].t_s)).norm());
   }
 
-  // Sum over `pool` of E(x_i) - E_m against the nearer of a and b; owner[k]
-  // is 0 (a), 1 (b) or -1 (beyond r_out of both).
-  double PairData(const Segment& a, const Segment& b, const std::vector<int>& pool,
-                  std::vector<int>* owner) const {
-    double sum = 0.0;
+  // The data terms, sum of E(x_i) - E_m, of a and b over the points of `pool`
+  // nearer each; owner[k] is 0 (a), 1 (b) or -1 (beyond r_out of both).
+  struct PairTerms {
+    std::array<double, 2> data{0.0, 0.0};
+    double total() const { return data[0] + data[1]; }
+  };
+  PairTerms PairData(const Segment& a, const Segment& b, const std::vector<int>& pool,
+                     std::vector<int>* owner) const {
+    PairTerms terms;
     owner->assign(pool.size(), -1);
     for (std::size_t k = 0; k < pool.size(); ++k) {
       const double ea = PointEnergyTo(a, pool[k]), eb = PointEnergyTo(b, pool[k]);
+      const int nearer = ea <= eb ? 0 : 1;
       const double e = std::min(ea, eb);
       if (e >= c_.max_point_energy) continue;
-      (*owner)[k] = ea <= eb ? 0 : 1;
-      sum += e - c_.max_point_energy;
+      (*owner)[k] = nearer;
+      terms.data[nearer] += e - c_.max_point_energy;
     }
-    return sum;
+    return terms;
   }
 
   // The least-squares line through the points of `pool` whose owner is `who`.
@@ -280,8 +286,8 @@ class Extractor {
     std::sort(pool.begin(), pool.end());
     pool.erase(std::unique(pool.begin(), pool.end()), pool.end());
     std::vector<int> owner;
-    const double before = PairData(*a, *b, pool, &owner);
-    double after = PairData(sa, sb, pool, &owner);
+    const double before = PairData(*a, *b, pool, &owner).total();
+    PairTerms after = PairData(sa, sb, pool, &owner);
     for (int k = 0; k < c_.refine_iterations; ++k) {
       Segment ra = sa, rb = sb;
       if (!FitLine(pool, owner, 0, &ra) || !FitLine(pool, owner, 1, &rb) ||
@@ -290,8 +296,8 @@ class Extractor {
         break;
       }
       std::vector<int> refit_owner;
-      const double refit = PairData(ra, rb, pool, &refit_owner);
-      if (!(refit < after)) break;
+      const PairTerms refit = PairData(ra, rb, pool, &refit_owner);
+      if (!(refit.total() < after.total())) break;
       sa = ra;
       sb = rb;
       after = refit;
@@ -302,20 +308,16 @@ class Extractor {
     // swapped pair must stay two people. (Refitting the pair in its own
     // pairing as a third choice cost more than it gave: polyterrasse, 300 s,
     // re-fed, 42 -> 45 and 70 -> 79 ID switches.)
-    if (!(after < before) || ClosestApproach(sa, sb) < c_.r_out_m) return false;
+    if (!(after.total() < before) || ClosestApproach(sa, sb) < c_.r_out_m) return false;
     inliers_a->clear();
     inliers_b->clear();
-    const double density = e_.DensityTerm(duration_s);
-    sa.delta_energy = density;
-    sb.delta_energy = density;
     for (std::size_t k = 0; k < pool.size(); ++k) {
-      const int i = pool[k];
-      alive_[i] = owner[k] < 0;
-      if (owner[k] < 0) continue;
-      Segment& s = owner[k] == 0 ? sa : sb;
-      (owner[k] == 0 ? *inliers_a : *inliers_b).push_back(i);
-      s.delta_energy += PointEnergyTo(s, i) - c_.max_point_energy;
+      alive_[pool[k]] = owner[k] < 0;
+      if (owner[k] >= 0) (owner[k] == 0 ? *inliers_a : *inliers_b).push_back(pool[k]);
     }
+    const double density = e_.DensityTerm(duration_s);
+    sa.delta_energy = density + after.data[0];
+    sb.delta_energy = density + after.data[1];
     *a = sa;
     *b = sb;
     return true;
