@@ -144,9 +144,16 @@ LaserReturn Hdl64eModel::Measure(const Firing& firing, const TrueHit& hit, Firin
   if (d < c.min_range_m || d > c.max_range_m) return r;
   const double rho = std::clamp(hit.reflectivity * hit.cos_incidence, 0.0, 1.0);
   // Detection law rho / d^k >= 0.1 / R10^k, with d^k computed once for the
-  // intensity's falloff too.
-  const double d_k = std::pow(d, exponent_);
-  if (rho * range_at_10pct_k_ < 0.1 * d_k) return r;
+  // intensity's falloff too. Within the intensity's reference range neither
+  // needs d^k of a target that would be seen at that range (d^k is at most
+  // the reference's, the falloff 1), and most of a sweep's returns lie there.
+  const bool near = d <= c.intensity_reference_range_m &&
+                    rho * range_at_10pct_k_ >= 0.1 * reference_range_k_;
+  double d_k = 0.0;
+  if (!near) {
+    d_k = std::pow(d, exponent_);
+    if (rho * range_at_10pct_k_ < 0.1 * d_k) return r;
+  }
   // Quantised as the packet carries it: raw = (distance - dist_correction) / LSB.
   const VelodyneLaser& laser = calibration_.lasers[static_cast<std::size_t>(firing.beam)];
   const double lsb_m = calibration_.distance_resolution_m;

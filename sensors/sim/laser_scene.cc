@@ -125,6 +125,9 @@ struct LaserScene::Impl {
     std::uint32_t chunk;
   };
   std::vector<Chunk> chunks;  // by primitive id
+  // The union of the visits' time intervals, sorted and disjoint: a ray fired
+  // outside all of them meets no visit and skips the dynamic scene.
+  std::vector<TimeInterval> visit_times;
   // Each person's mesh topology, kept while the person is in the scene.
   std::map<int, std::unique_ptr<MovingMesh::Topology>> topologies;
   int num_objects{0};         // people and vehicles in the window
@@ -250,6 +253,13 @@ struct LaserScene::Impl {
   // the boundary); the visits read the exact time from the context.
   float EmbreeTime(double t_s) const {
     return static_cast<float>(std::clamp((t_s - t_begin_s) / (t_end_s - t_begin_s), 0.0, 1.0));
+  }
+
+  bool DuringAVisit(double t_s) const {
+    const auto after = std::upper_bound(
+        visit_times.begin(), visit_times.end(), t_s,
+        [](double t, const TimeInterval& interval) { return t < interval.first; });
+    return after != visit_times.begin() && t_s <= std::prev(after)->second;
   }
 
   // `hit` (the static answer) becomes the nearest visit in front of it, if
@@ -393,6 +403,7 @@ void LaserScene::Update(const World& world, double t_begin_s, double t_end_s,
                     [&](std::size_t i) { Impl::Pose(world, visits[i]); });
   s.visits.clear();
   s.chunks.clear();
+  s.visit_times.clear();
   s.num_poses = 0;
   for (Visit& v : visits) {
     if (!v.mesh.AnyPresent()) continue;
@@ -402,8 +413,11 @@ void LaserScene::Update(const World& world, double t_begin_s, double t_end_s,
       if (v.mesh.ChunkBounds(c).isEmpty()) continue;  // out of the rays' heights
       s.chunks.push_back({visit, static_cast<std::uint32_t>(c)});
     }
+    // MovingMesh meets rays of [t0_s, t1_s] only.
+    s.visit_times.emplace_back(v.mesh.t0_s(), v.mesh.t1_s());
     s.visits.push_back(std::move(v));
   }
+  MergeIntervals(&s.visit_times, 0.0);
   s.num_objects = static_cast<int>(extents.size());
   std::erase_if(s.topologies, [&](const auto& t) { return !extents.contains(t.first); });
   rtcSetGeometryUserPrimitiveCount(s.visit_geometry, static_cast<unsigned>(s.chunks.size()));
@@ -525,7 +539,7 @@ TrueHit LaserScene::Cast(const SceneRay& ray) const {
   RTCRayHit rh = NewRayHit(ray, 0.0f);
   rtcIntersect1(s.static_scene, &static_context, &rh);
   TrueHit hit = s.StaticHit(ray, rh);
-  if (!s.visits.empty()) s.CastVisits(ray, &hit);
+  if (s.DuringAVisit(ray.t_s)) s.CastVisits(ray, &hit);
   return hit;
 }
 
@@ -538,8 +552,9 @@ void LaserScene::CastPacket(std::span<const SceneRay> rays, std::span<TrueHit> h
   alignas(64) RTCRayHit16 packet;
   CastStaticLanes(s.static_scene, rays, &packet);
   for (int i = 0; i < n; ++i) hits[i] = s.StaticHit(rays[i], Lane(packet, i));
-  if (s.visits.empty()) return;
-  for (int i = 0; i < n; ++i) s.CastVisits(rays[i], &hits[i]);
+  for (int i = 0; i < n; ++i) {
+    if (s.DuringAVisit(rays[i].t_s)) s.CastVisits(rays[i], &hits[i]);
+  }
 }
 
 double LaserScene::CastStatic(const SceneRay& ray) const {

@@ -48,8 +48,17 @@ struct LaserSimulator::Block {
   Block(int unit_in, const RayCoverage& empty) : unit(unit_in), coverage(empty) {}
   int unit;
   std::vector<Firing> firings;
+  std::vector<LaserReturn> returns;  // parallel to firings
   RayCoverage coverage;
-  std::size_t offset{0};  // of its firings in the window's
+};
+
+// Up to LaserScene::kPacket consecutive firings of one sensor, from firing
+// `first` of block `block` on (through the blocks after it where it runs past
+// the block's end).
+struct LaserSimulator::Packet {
+  std::size_t block;
+  std::size_t first;
+  std::size_t count;
 };
 
 LaserSimulator::LaserSimulator(const SceneConfig& scene, std::vector<LaserSensor> sensors,
@@ -99,22 +108,36 @@ TrueHit LaserSimulator::CastDivergent(const Unit& u, const BeamDivergence& beam,
   return beam.Combine(std::span<const TrueHit>(hits.data(), n));
 }
 
-// Casts and measures firings [begin, end), all of one sensor, as one packet
-// (a divergent beam as its own packet of sub-rays).
-void LaserSimulator::CastFirings(const std::vector<Firing>& firings, const std::vector<int>& unit_of,
-                                 std::size_t begin, std::size_t end,
-                                 std::vector<LaserReturn>& returns) const {
-  const Unit& u = *units_[static_cast<std::size_t>(unit_of[begin])];
+// Casts and measures the packet's firings, all of one sensor, as one Embree
+// packet (a divergent beam as its own packet of sub-rays), into the blocks'
+// returns.
+void LaserSimulator::CastFirings(const Packet& packet) const {
+  std::array<const Firing*, LaserScene::kPacket> firings;
+  std::array<LaserReturn*, LaserScene::kPacket> returns;
+  const auto n = packet.count;
+  for (std::size_t i = 0, b = packet.block, j = packet.first; i < n; ++i, ++j) {
+    while (j == blocks_[b]->firings.size()) {
+      ++b;
+      j = 0;
+    }
+    firings[i] = &blocks_[b]->firings[j];
+    returns[i] = &blocks_[b]->returns[j];
+  }
+  const Unit& u = *units_[static_cast<std::size_t>(blocks_[packet.block]->unit)];
   const LaserSensor& sensor = sensors_[static_cast<std::size_t>(u.id)];
-  const auto n = end - begin;
   std::array<SceneRay, LaserScene::kPacket> rays;
-  std::array<Eigen::Isometry3d, LaserScene::kPacket> poses;
+  // Each firing's own pose on a moving mount; a static one's, shared.
+  const bool moving = !sensor.trajectory.empty();
+  std::array<Eigen::Isometry3d, LaserScene::kPacket> moving_poses;
+  const auto pose = [&](std::size_t i) -> const Eigen::Isometry3d& {
+    return moving ? moving_poses[i] : sensor.X_WS;
+  };
   for (std::size_t i = 0; i < n; ++i) {
-    const Firing& f = firings[begin + i];
-    poses[i] = sensor.PoseAt(f.t_s);
+    const Firing& f = *firings[i];
+    if (moving) moving_poses[i] = sensor.trajectory.PoseAt(f.t_s);
     SceneRay& ray = rays[i];
-    ray.origin_W = poses[i] * f.origin_S;
-    ray.direction_W = poses[i].linear() * f.direction_S;
+    ray.origin_W = pose(i) * f.origin_S;
+    ray.direction_W = pose(i).linear() * f.direction_S;
     ray.t_s = f.t_s;
     ray.max_distance_m = u.max_distance_m;
     ray.foliage_key = u.foliage_key;
@@ -127,11 +150,11 @@ void LaserSimulator::CastFirings(const std::vector<Firing>& firings, const std::
     scene_.CastPacket(std::span(rays.data(), n), std::span(hits.data(), n));
   }
   for (std::size_t i = 0; i < n; ++i) {
-    const Firing& f = firings[begin + i];
+    const Firing& f = *firings[i];
     const FiringRng rng(u.noise_key, static_cast<std::uint64_t>(f.index));
-    LaserReturn r = u.lda ? u.lda->Measure(f, hits[i], rng) : u.hdl->Measure(f, hits[i], rng);
-    if (r.has_return) r.p_W = poses[i] * r.p_S;
-    returns[begin + i] = r;
+    LaserReturn& r = *returns[i];
+    r = u.lda ? u.lda->Measure(f, hits[i], rng) : u.hdl->Measure(f, hits[i], rng);
+    if (r.has_return) r.p_W = pose(i) * r.p_S;
   }
 }
 
@@ -140,12 +163,13 @@ const Hdl64eModel* LaserSimulator::hdl64e(int id) const {
   return u.hdl ? &*u.hdl : nullptr;
 }
 
-// Appends the unit's completed column to its sweep in firing order (upper
-// laser i fires with lower laser i + 32, then i + 1 with i + 33, ...), and
-// returns the sweep when the column was its revolution's last.
-void LaserSimulator::AppendColumn(Unit& u, const LaserSensor& sensor, LaserOutput* out) {
+// Appends column `column` of the unit, its returns by laser id, to its sweep
+// in firing order (upper laser i fires with lower laser i + 32, then i + 1
+// with i + 33, ...), and returns the sweep when the column was its
+// revolution's last.
+void LaserSimulator::AppendColumn(Unit& u, const LaserSensor& sensor, std::int64_t column,
+                                  const LaserReturn* by_laser, LaserOutput* out) {
   const Hdl64eModel& m = *u.hdl;
-  const std::int64_t column = u.column;
   const std::int64_t sweep = m.SweepOfColumn(column);
   if (!u.sweep || u.sweep->index != sweep) {
     u.sweep.emplace();
@@ -153,7 +177,7 @@ void LaserSimulator::AppendColumn(Unit& u, const LaserSensor& sensor, LaserOutpu
     u.sweep->sensor_name = sensor.name;
     u.sweep->index = sweep;
     u.sweep->num_lasers = m.num_lasers();
-    u.sweep->t_start_s = u.column_returns[0].t_s;
+    u.sweep->t_start_s = by_laser[0].t_s;
     u.sweep->X_WS = sensor.PoseAt(u.sweep->t_start_s);
     // One revolution's returns, with a column to spare: no reallocation.
     const double columns = 1.0 / (m.config().rotation_rate_hz * m.column_period_s());
@@ -162,27 +186,24 @@ void LaserSimulator::AppendColumn(Unit& u, const LaserSensor& sensor, LaserOutpu
     u.sweep_whole = column == 0 || m.SweepOfColumn(column - 1) != sweep;
   }
   for (int k = 0; k < Hdl64eModel::kLasersPerBlock; ++k) {
-    u.sweep->returns.push_back(u.column_returns[k]);
-    u.sweep->returns.push_back(u.column_returns[k + Hdl64eModel::kLasersPerBlock]);
+    u.sweep->returns.push_back(by_laser[k]);
+    u.sweep->returns.push_back(by_laser[k + Hdl64eModel::kLasersPerBlock]);
   }
   u.sweep->t_end_s = u.sweep->returns.back().t_s;
-  u.column_count = 0;
   if (m.SweepOfColumn(column + 1) != sweep) {
     if (u.sweep_whole) out->sweeps.push_back(std::move(*u.sweep));
     u.sweep.reset();
   }
 }
 
-// Fills scratch_firings_ and scratch_unit_of_ with every firing of the window,
-// by sensor and then in firing order, and scratch_coverage_ with where and when
+// Fills the blocks with every firing of the window, by sensor and then in
+// firing order, and scratch_coverage_ with where and when
 // each sensor's rays look (so that the scene poses only what they can meet).
 // The blocks cut each sensor's window at times, so that together they hold
 // its firings in order, and their coverages merge into the sensor's. Each
 // ray is binned from the pose at its own time, about the mount's position in
 // the middle of the window (which keeps a moving mount's spread smallest).
 void LaserSimulator::GatherFirings(double t_begin_s, double t_end_s) {
-  scratch_firings_.clear();
-  scratch_unit_of_.clear();
   if (units_.empty()) return;
   const auto per_unit = blocks_.size() / units_.size();
   std::vector<Eigen::Vector2d> centres;  // by sensor
@@ -221,18 +242,8 @@ void LaserSimulator::GatherFirings(double t_begin_s, double t_end_s) {
         block.coverage.Add(origin_W, subrays[static_cast<std::size_t>(j)], f.t_s);
       }
     }
-  });
-  std::size_t total = 0;
-  for (const auto& block : blocks_) {
-    block->offset = total;
-    total += block->firings.size();
-  }
-  scratch_firings_.resize(total);
-  scratch_unit_of_.resize(total);
-  tbb::parallel_for(std::size_t{0}, blocks_.size(), [&](std::size_t b) {
-    const Block& block = *blocks_[b];
-    std::copy(block.firings.begin(), block.firings.end(), scratch_firings_.begin() + block.offset);
-    std::fill_n(scratch_unit_of_.begin() + block.offset, block.firings.size(), block.unit);
+    // Every return is written by the cast: only a longer block constructs any.
+    block.returns.resize(block.firings.size());
   });
   for (std::size_t i = 0; i < scratch_coverage_.size(); ++i) {
     scratch_coverage_[i].Clear(centres[i]);
@@ -247,69 +258,90 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
 
   // Every firing of every sensor in the interval, then one parallel cast.
   // Scratch kept across calls: fresh buffers of this size cost page faults.
-  const std::vector<Firing>& firings = scratch_firings_;
-  const std::vector<int>& unit_of = scratch_unit_of_;
-  std::vector<LaserReturn>& returns = scratch_returns_;
+  std::vector<Packet>& packets = scratch_packets_;
   workers_->arena.execute([&] {
     GatherFirings(t_begin_s, t_end_s);
-    returns.resize(firings.size());
     scene_.Update(world, t_begin_s, t_end_s, options_.motion_step_s, scratch_coverage_);
-    // Packets of one sensor's consecutive firings (coherent rays), cut at
-    // fixed places whatever the thread count.
-    std::vector<std::size_t>& packets = scratch_packets_;
+    // Packets of one sensor's consecutive firings (coherent rays), cut every
+    // kPacket firings from the sensor's first in the window, whatever the
+    // blocks (their number follows the thread count).
     packets.clear();
-    for (std::size_t i = 0; i < firings.size(); ++i) {
-      if (packets.empty() || unit_of[i] != unit_of[i - 1] ||
-          i - packets.back() == LaserScene::kPacket) {
-        packets.push_back(i);
+    int unit = -1;
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      const Block& block = *blocks_[b];
+      for (std::size_t j = 0; j < block.firings.size(); ++j) {
+        if (block.unit != unit || packets.back().count == LaserScene::kPacket) {
+          packets.push_back({.block = b, .first = j, .count = 0});
+          unit = block.unit;
+        }
+        ++packets.back().count;
       }
     }
-    packets.push_back(firings.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, packets.size() - 1, 16),
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, packets.size(), 16),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                         for (std::size_t p = range.begin(); p != range.end(); ++p) {
-                          CastFirings(firings, unit_of, packets[p], packets[p + 1], returns);
+                          CastFirings(packets[p]);
                         }
                       });
   });
-  firings_ += static_cast<std::int64_t>(firings.size());
 
   // Into frames, in firing order per sensor.
   LaserOutput out;
-  for (std::size_t i = 0; i < firings.size(); ++i) {
-    Unit& u = *units_[static_cast<std::size_t>(unit_of[i])];
-    const Firing& f = firings[i];
+  for (const auto& block : blocks_) {
+    Unit& u = *units_[static_cast<std::size_t>(block->unit)];
     const LaserSensor& sensor = sensors_[u.id];
-    if (u.lda) {
-      const LdaConfig& c = u.lda->config();
-      const std::int64_t scan = f.index / c.num_beams;
-      if (!u.scan || u.scan->index != scan) {
-        u.scan.emplace();
-        u.scan->sensor_id = u.id;
-        u.scan->sensor_name = sensor.name;
-        u.scan->index = scan;
-        u.scan->X_WS = sensor.PoseAt(f.t_s);
-        u.scan->angle_min_deg = c.angle_min_deg();
-        u.scan->angle_increment_deg = c.angle_increment_deg();
-        u.scan->returns.reserve(c.num_beams);
+    const std::vector<Firing>& firings = block->firings;
+    const std::vector<LaserReturn>& returns = block->returns;
+    firings_ += static_cast<std::int64_t>(firings.size());
+    for (std::size_t i = 0; i < firings.size(); ++i) {
+      const Firing& f = firings[i];
+      if (u.lda) {
+        const LdaConfig& c = u.lda->config();
+        const std::int64_t scan = f.index / c.num_beams;
+        if (!u.scan || u.scan->index != scan) {
+          u.scan.emplace();
+          u.scan->sensor_id = u.id;
+          u.scan->sensor_name = sensor.name;
+          u.scan->index = scan;
+          u.scan->X_WS = sensor.PoseAt(f.t_s);
+          u.scan->angle_min_deg = c.angle_min_deg();
+          u.scan->angle_increment_deg = c.angle_increment_deg();
+          u.scan->returns.reserve(c.num_beams);
+        }
+        if (u.scan->returns.empty()) u.scan->t_start_s = f.t_s;
+        u.scan->returns.push_back(returns[i]);
+        // A scan begun before the first interval is short: only whole ones count.
+        if (f.beam == c.num_beams - 1 &&
+            static_cast<int>(u.scan->returns.size()) == c.num_beams) {
+          u.scan->t_end_s = f.t_s;
+          out.scans.push_back(std::move(*u.scan));
+          u.scan.reset();
+        }
+        continue;
       }
-      if (u.scan->returns.empty()) u.scan->t_start_s = f.t_s;
-      u.scan->returns.push_back(returns[i]);
-      // A scan begun before the first interval is short: only whole ones count.
-      if (f.beam == c.num_beams - 1 &&
-          static_cast<int>(u.scan->returns.size()) == c.num_beams) {
-        u.scan->t_end_s = f.t_s;
-        out.scans.push_back(std::move(*u.scan));
-        u.scan.reset();
+      // Hdl64eModel has 2 x kLasersPerBlock lasers: a shift, not a division.
+      constexpr int kLasers = 2 * Hdl64eModel::kLasersPerBlock;
+      const std::int64_t column = f.index / kLasers;
+      // A whole column in the block goes to the sweep straight from it; one cut
+      // by the block's or the window's edge is gathered firing by firing (one
+      // begun before the first interval stays incomplete).
+      if (f.beam == 0 && i + kLasers <= firings.size() &&
+          firings[i + kLasers - 1].index == f.index + kLasers - 1) {
+        u.column = column;
+        u.column_count = 0;
+        AppendColumn(u, sensor, column, &returns[i], &out);
+        i += kLasers - 1;
+        continue;
       }
-    } else {
-      const std::int64_t column = f.index / u.hdl->num_lasers();
-      if (column != u.column) {  // a column begun before the first interval stays incomplete
+      if (column != u.column) {
         u.column = column;
         u.column_count = 0;
       }
       u.column_returns[static_cast<std::size_t>(f.beam)] = returns[i];
-      if (++u.column_count == u.hdl->num_lasers()) AppendColumn(u, sensor, &out);
+      if (++u.column_count == kLasers) {
+        u.column_count = 0;
+        AppendColumn(u, sensor, column, u.column_returns.data(), &out);
+      }
     }
   }
   return out;

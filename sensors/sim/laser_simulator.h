@@ -110,11 +110,12 @@ class LaserSimulator {
   struct Unit;     // one sensor's model and unfinished frame
   struct Workers;  // the threads, kept from call to call
   struct Block;    // the firings of one sensor in part of a window
+  struct Packet;   // firings cast together
   void GatherFirings(double t_begin_s, double t_end_s);
-  void AppendColumn(Unit& unit, const LaserSensor& sensor, LaserOutput* out);
+  void AppendColumn(Unit& unit, const LaserSensor& sensor, std::int64_t column,
+                    const LaserReturn* by_laser, LaserOutput* out);
   TrueHit CastDivergent(const Unit& unit, const BeamDivergence& beam, const SceneRay& ray) const;
-  void CastFirings(const std::vector<Firing>& firings, const std::vector<int>& unit_of,
-                   std::size_t begin, std::size_t end, std::vector<LaserReturn>& returns) const;
+  void CastFirings(const Packet& packet) const;
   LaserScene scene_;
   std::vector<LaserSensor> sensors_;
   std::vector<std::unique_ptr<Unit>> units_;
@@ -122,10 +123,7 @@ class LaserSimulator {
   bool started_{false};
   double next_begin_s_{0.0};
   std::int64_t firings_{0};
-  std::vector<Firing> scratch_firings_;
-  std::vector<int> scratch_unit_of_;
-  std::vector<LaserReturn> scratch_returns_;
-  std::vector<std::size_t> scratch_packets_;  // first firing of each packet, then the end
+  std::vector<Packet> scratch_packets_;
   std::vector<RayCoverage> scratch_coverage_;  // by sensor
   std::vector<std::unique_ptr<Block>> blocks_;  // by sensor, then time
   std::unique_ptr<Workers> workers_;

@@ -42,7 +42,7 @@ int RayCoverage::BinOf(double azimuth_rad) const {
 
 void RayCoverage::Clear(const Eigen::Vector2d& origin_W) {
   origin_W_ = origin_W;
-  spread_m_ = 0.0;
+  spread2_m2_ = 0.0;
   for (std::vector<TimeInterval>& bin : bins_) bin.clear();
   std::fill(slopes_.begin(), slopes_.end(), Slopes{});
   vertical_.clear();
@@ -50,7 +50,7 @@ void RayCoverage::Clear(const Eigen::Vector2d& origin_W) {
 
 void RayCoverage::Merge(const RayCoverage& later) {
   FOOTFALL_CHECK(later.origin_W_ == origin_W_ && later.join_s_ == join_s_);
-  spread_m_ = std::max(spread_m_, later.spread_m_);
+  spread2_m2_ = std::max(spread2_m2_, later.spread2_m2_);
   for (int b = 0; b < kNumBins; ++b) {
     for (const TimeInterval& i : later.bins_[b]) AddTo(bins_[b], i);
     Slopes& s = slopes_[b];
@@ -84,7 +84,7 @@ void RayCoverage::AddTo(std::vector<TimeInterval>& intervals, double t_s) const 
 
 void RayCoverage::Add(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
                       double t_s) {
-  spread_m_ = std::max(spread_m_, (origin_W.head<2>() - origin_W_).norm());
+  spread2_m2_ = std::max(spread2_m2_, (origin_W.head<2>() - origin_W_).squaredNorm());
   const double xy = direction_W.head<2>().norm();
   if (xy < kVerticalXy) {
     AddTo(vertical_, t_s);
@@ -103,7 +103,7 @@ void RayCoverage::Add(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& di
 RayCoverage::BinRange RayCoverage::BinsOver(const Eigen::Vector2d& centre_W,
                                             double radius_m) const {
   const Eigen::Vector2d d = centre_W - origin_W_;
-  const double reach_m = radius_m + spread_m_;
+  const double reach_m = radius_m + std::sqrt(spread2_m2_);
   const double distance_m = d.norm();
   BinRange r;  // the sensor inside the disc: every direction
   r.far_m = distance_m + reach_m;

@@ -92,7 +92,9 @@ class RayCoverage {
 
   Eigen::Vector2d origin_W_;
   double join_s_;
-  double spread_m_{0.0};  // farthest horizontal ray origin from origin_W_
+  // The squared horizontal distance from origin_W_ of the farthest ray origin
+  // (squared: no root per ray; the root of the largest is the largest root).
+  double spread2_m2_{0.0};
   std::vector<std::vector<TimeInterval>> bins_;
   std::vector<Slopes> slopes_;  // by bin
   // Rays with no horizontal direction (straight up or down) meet only what is
