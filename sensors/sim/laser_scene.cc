@@ -89,12 +89,12 @@ void VehicleBox(const AgentState& s, std::span<Eigen::Vector3f> out) {
   std::copy(box.vertices.begin(), box.vertices.end(), out.begin());
 }
 
-// Embree's intersect context with the ray as the visits need it, its exact
-// time among it (the context may be extended so, Embree's
-// rtcInitIntersectContext documentation).
+// Embree's intersect context with the rays as the visits need them, their
+// exact times among it (the context may be extended so, Embree's
+// rtcInitIntersectContext documentation): lane i of a packet is rays[i].
 struct CastContext {
   RTCIntersectContext embree;
-  MovingMesh::Ray ray;
+  const MovingMesh::Ray* rays;
 };
 
 // A ray that passes foliage starts again just behind where it entered; each
@@ -190,25 +190,28 @@ struct LaserScene::Impl {
                        b.max().x(), b.max().y(), b.max().z(), 0.0f};
   }
   static void VisitIntersect(const RTCIntersectFunctionNArguments* args) {
-    FOOTFALL_CHECK(args->N == 1);  // only rtcIntersect1 is used
-    if (!args->valid[0]) return;
     const Impl& s = *static_cast<const Impl*>(args->geometryUserPtr);
-    auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
-    const MovingMesh::Ray& ray = reinterpret_cast<const CastContext*>(args->context)->ray;
+    const MovingMesh::Ray* rays = reinterpret_cast<const CastContext*>(args->context)->rays;
     const Chunk& c = s.chunks[args->primID];
-    MovingMesh::Hit hit;
-    if (!s.visits[c.visit].mesh.IntersectChunk(c.chunk, ray, rh->ray.tnear, rh->ray.tfar,
-                                                &hit)) {
-      return;
+    const unsigned n = args->N;
+    RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, n);
+    RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, n);
+    for (unsigned i = 0; i < n; ++i) {
+      if (!args->valid[i]) continue;
+      MovingMesh::Hit h;
+      if (!s.visits[c.visit].mesh.IntersectChunk(c.chunk, rays[i], RTCRayN_tnear(ray, n, i),
+                                                  RTCRayN_tfar(ray, n, i), &h)) {
+        continue;
+      }
+      RTCRayN_tfar(ray, n, i) = h.distance_m;
+      RTCHitN_Ng_x(hit, n, i) = h.normal.x();
+      RTCHitN_Ng_y(hit, n, i) = h.normal.y();
+      RTCHitN_Ng_z(hit, n, i) = h.normal.z();
+      RTCHitN_u(hit, n, i) = 0.0f;
+      RTCHitN_v(hit, n, i) = 0.0f;
+      RTCHitN_primID(hit, n, i) = args->primID;
+      RTCHitN_geomID(hit, n, i) = args->geomID;
     }
-    rh->ray.tfar = hit.distance_m;
-    rh->hit.Ng_x = hit.normal.x();
-    rh->hit.Ng_y = hit.normal.y();
-    rh->hit.Ng_z = hit.normal.z();
-    rh->hit.u = 0.0f;
-    rh->hit.v = 0.0f;
-    rh->hit.primID = args->primID;
-    rh->hit.geomID = args->geomID;
   }
 
   // Goes on from `rh`, the ray's first cast against the static scene, through
@@ -263,10 +266,10 @@ struct LaserScene::Impl {
   }
 
   // `hit` (the static answer) becomes the nearest visit in front of it, if
-  // any: one ray at a time, since the visits' chunks are too small for a
-  // packet's rays to share their way through them (cast as packets, the
-  // HDL-64E's full model ran at 0.99 M rays/s instead of 1.54 M, lasers_bench).
+  // any, one ray alone.
   void CastVisits(const SceneRay& ray, TrueHit* hit) const;
+  // A visit met at the end of `rh` (if any) as the answer for `ray`.
+  void TakeVisitHit(const SceneRay& ray, const RTCRayHit& rh, TrueHit* hit) const;
 
   static double CosIncidence(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction) {
     return std::abs(normal.normalized().dot(direction));
@@ -508,14 +511,26 @@ MovingMesh::Ray VisitRay(const RTCRayHit& rh, double t_s) {
                          {rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z}, t_s);
 }
 
+// The ray's cast against the visits: up to the static answer, at its own time.
+RTCRayHit VisitRayHit(const SceneRay& ray, float embree_time, const TrueHit& hit) {
+  RTCRayHit rh = NewRayHit(ray, embree_time);
+  if (hit.hit) rh.ray.tfar = static_cast<float>(hit.distance_m);
+  return rh;
+}
+
 }  // namespace
 
 void LaserScene::Impl::CastVisits(const SceneRay& ray, TrueHit* hit) const {
-  RTCRayHit rh = NewRayHit(ray, EmbreeTime(ray.t_s));
-  CastContext context{.embree = {}, .ray = VisitRay(rh, ray.t_s)};
+  RTCRayHit rh = VisitRayHit(ray, EmbreeTime(ray.t_s), *hit);
+  const MovingMesh::Ray visit_ray = VisitRay(rh, ray.t_s);
+  CastContext context{.embree = {}, .rays = &visit_ray};
   rtcInitIntersectContext(&context.embree);
-  if (hit->hit) rh.ray.tfar = static_cast<float>(hit->distance_m);
   rtcIntersect1(dynamic_scene, &context.embree, &rh);
+  TakeVisitHit(ray, rh, hit);
+}
+
+void LaserScene::Impl::TakeVisitHit(const SceneRay& ray, const RTCRayHit& rh,
+                                    TrueHit* hit) const {
   // Absent objects were passed by inside VisitIntersect.
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return;
   const Visit& v = visits[chunks[rh.hit.primID].visit];
@@ -543,17 +558,35 @@ TrueHit LaserScene::Cast(const SceneRay& ray) const {
   return hit;
 }
 
-// Cast of each ray, the first static cast of all of them together as one
-// packet; foliage passes (few rays reach a crown) and the visits one by one.
+// Cast of each ray: the first static cast of all of them together as one
+// packet, foliage passes (few rays reach a crown) one by one, then the visits
+// of those fired during one as another packet.
 void LaserScene::CastPacket(std::span<const SceneRay> rays, std::span<TrueHit> hits) const {
   FOOTFALL_CHECK(rays.size() == hits.size() && rays.size() <= kPacket);
   const Impl& s = *impl_;
-  const int n = static_cast<int>(rays.size());
   alignas(64) RTCRayHit16 packet;
   CastStaticLanes(s.static_scene, rays, &packet);
-  for (int i = 0; i < n; ++i) hits[i] = s.StaticHit(rays[i], Lane(packet, i));
-  for (int i = 0; i < n; ++i) {
-    if (s.DuringAVisit(rays[i].t_s)) s.CastVisits(rays[i], &hits[i]);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    hits[i] = s.StaticHit(rays[i], Lane(packet, static_cast<int>(i)));
+  }
+  alignas(64) std::array<int, kPacket> valid{};
+  std::array<MovingMesh::Ray, kPacket> visit_rays;
+  bool any = false;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    if (!s.DuringAVisit(rays[i].t_s)) continue;
+    const RTCRayHit rh = VisitRayHit(rays[i], s.EmbreeTime(rays[i].t_s), hits[i]);
+    SetLane(packet, static_cast<int>(i), rh);
+    visit_rays[i] = VisitRay(rh, rays[i].t_s);
+    valid[i] = -1;
+    any = true;
+  }
+  if (!any) return;
+  CastContext context{.embree = {}, .rays = visit_rays.data()};
+  rtcInitIntersectContext(&context.embree);
+  context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect16(valid.data(), s.dynamic_scene, &context.embree, &packet);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    if (valid[i]) s.TakeVisitHit(rays[i], Lane(packet, static_cast<int>(i)), &hits[i]);
   }
 }
 

@@ -94,12 +94,15 @@ class LaserScene {
   /// Rays cast together by CastPacket: Embree's widest packet.
   static constexpr int kPacket = 16;
   /// Cast of each of `rays`, their first casts against the static scene made
-  /// as one Embree packet (rtcIntersect16): coherent rays, such as a sensor's
-  /// consecutive firings, traverse it so about 2.8 times as fast as one by one
-  /// (40 M against 14 M rays/s on one core, lasers_bench). The same surfaces,
-  /// labels and foliage draws as Cast, the distances to the rounding of
-  /// Embree's packet kernels (LaserSceneTest); callers form packets the same
-  /// way whatever their thread count, so that outputs stay byte-identical.
+  /// as one Embree packet (rtcIntersect16), and their casts against the
+  /// moving bodies as another: coherent rays, such as one HDL-64E laser's
+  /// firings over consecutive columns, traverse the static scene so about 2.8
+  /// times as fast as one by one (40 M against 14 M rays/s on one core,
+  /// lasers_bench), and share their way through the bodies' chunks. The same
+  /// surfaces, labels and foliage draws as Cast, the distances to the rounding
+  /// of Embree's packet kernels, whatever the other rays of the packet
+  /// (LaserSceneTest); callers form packets the same way whatever their
+  /// thread count, so that outputs stay byte-identical.
   /// @pre rays.size() == hits.size() <= kPacket; as Cast.
   void CastPacket(std::span<const SceneRay> rays, std::span<TrueHit> hits) const;
   /// The distance to the nearest static triangle (infinity if none), with

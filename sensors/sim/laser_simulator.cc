@@ -52,14 +52,21 @@ struct LaserSimulator::Block {
   RayCoverage coverage;
 };
 
-// Up to LaserScene::kPacket consecutive firings of one sensor, from firing
-// `first` of block `block` on (through the blocks after it where it runs past
-// the block's end).
-struct LaserSimulator::Packet {
+// Up to TileSize consecutive firings of one sensor, cast together (CastFirings),
+// from firing `first` of block `block` on (through the blocks after it where
+// it runs past the block's end).
+struct LaserSimulator::Tile {
   std::size_t block;
   std::size_t first;
   std::size_t count;
 };
+// An HDL-64E's tile is 16 columns, so that a packet is one laser over 16
+// columns; an LD-A's 16 packets of consecutive beams, so that the two threads
+// share a 1080-beam scan evenly.
+std::size_t TileSize(bool hdl64e) {
+  return hdl64e ? LaserScene::kPacket * 2 * Hdl64eModel::kLasersPerBlock
+                : LaserScene::kPacket * 16;
+}
 
 LaserSimulator::LaserSimulator(const SceneConfig& scene, std::vector<LaserSensor> sensors,
                                std::uint64_t master_seed, const LaserSimulatorOptions& options)
@@ -108,34 +115,46 @@ TrueHit LaserSimulator::CastDivergent(const Unit& u, const BeamDivergence& beam,
   return beam.Combine(std::span<const TrueHit>(hits.data(), n));
 }
 
-// Casts and measures the packet's firings, all of one sensor, as one Embree
-// packet (a divergent beam as its own packet of sub-rays), into the blocks'
-// returns.
-void LaserSimulator::CastFirings(const Packet& packet) const {
-  std::array<const Firing*, LaserScene::kPacket> firings;
-  std::array<LaserReturn*, LaserScene::kPacket> returns;
-  const auto n = packet.count;
-  for (std::size_t i = 0, b = packet.block, j = packet.first; i < n; ++i, ++j) {
+// The scratch of one thread's tile, kept from tile to tile: a tile's rays,
+// poses and hits are too large for a worker's stack.
+struct LaserSimulator::TileScratch {
+  std::vector<const Firing*> firings;
+  std::vector<LaserReturn*> returns;
+  std::vector<SceneRay> rays;
+  std::vector<Eigen::Isometry3d> moving_poses;
+  std::vector<TrueHit> hits;
+  std::vector<std::uint32_t> by_laser;  // the tile's firings, laser after laser
+};
+
+// Casts and measures the tile's firings, all of one sensor, into the blocks'
+// returns: in packets (CastPackets), a divergent beam as its own packet of
+// sub-rays.
+void LaserSimulator::CastFirings(const Tile& tile) const {
+  thread_local TileScratch t;
+  const auto n = tile.count;
+  t.firings.resize(n);
+  t.returns.resize(n);
+  for (std::size_t i = 0, b = tile.block, j = tile.first; i < n; ++i, ++j) {
     while (j == blocks_[b]->firings.size()) {
       ++b;
       j = 0;
     }
-    firings[i] = &blocks_[b]->firings[j];
-    returns[i] = &blocks_[b]->returns[j];
+    t.firings[i] = &blocks_[b]->firings[j];
+    t.returns[i] = &blocks_[b]->returns[j];
   }
-  const Unit& u = *units_[static_cast<std::size_t>(blocks_[packet.block]->unit)];
+  const Unit& u = *units_[static_cast<std::size_t>(blocks_[tile.block]->unit)];
   const LaserSensor& sensor = sensors_[static_cast<std::size_t>(u.id)];
-  std::array<SceneRay, LaserScene::kPacket> rays;
   // Each firing's own pose on a moving mount; a static one's, shared.
   const bool moving = !sensor.trajectory.empty();
-  std::array<Eigen::Isometry3d, LaserScene::kPacket> moving_poses;
+  if (moving) t.moving_poses.resize(n);
   const auto pose = [&](std::size_t i) -> const Eigen::Isometry3d& {
-    return moving ? moving_poses[i] : sensor.X_WS;
+    return moving ? t.moving_poses[i] : sensor.X_WS;
   };
+  t.rays.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Firing& f = *firings[i];
-    if (moving) moving_poses[i] = sensor.trajectory.PoseAt(f.t_s);
-    SceneRay& ray = rays[i];
+    const Firing& f = *t.firings[i];
+    if (moving) t.moving_poses[i] = sensor.trajectory.PoseAt(f.t_s);
+    SceneRay& ray = t.rays[i];
     ray.origin_W = pose(i) * f.origin_S;
     ray.direction_W = pose(i).linear() * f.direction_S;
     ray.t_s = f.t_s;
@@ -143,18 +162,57 @@ void LaserSimulator::CastFirings(const Packet& packet) const {
     ray.foliage_key = u.foliage_key;
     ray.index = static_cast<std::uint64_t>(f.index);
   }
-  std::array<TrueHit, LaserScene::kPacket> hits;
+  t.hits.resize(n);
   if (const BeamDivergence* beam = u.hdl ? u.hdl->divergence() : nullptr) {
-    for (std::size_t i = 0; i < n; ++i) hits[i] = CastDivergent(u, *beam, rays[i]);
+    for (std::size_t i = 0; i < n; ++i) t.hits[i] = CastDivergent(u, *beam, t.rays[i]);
   } else {
-    scene_.CastPacket(std::span(rays.data(), n), std::span(hits.data(), n));
+    CastPackets(u, t);
   }
   for (std::size_t i = 0; i < n; ++i) {
-    const Firing& f = *firings[i];
+    const Firing& f = *t.firings[i];
     const FiringRng rng(u.noise_key, static_cast<std::uint64_t>(f.index));
-    LaserReturn& r = *returns[i];
-    r = u.lda ? u.lda->Measure(f, hits[i], rng) : u.hdl->Measure(f, hits[i], rng);
+    LaserReturn& r = *t.returns[i];
+    r = u.lda ? u.lda->Measure(f, t.hits[i], rng) : u.hdl->Measure(f, t.hits[i], rng);
     if (r.has_return) r.p_W = pose(i) * r.p_S;
+  }
+}
+
+// Casts the tile's rays, static scene and visits, in packets of rays that keep
+// together: an HDL-64E's one laser over consecutive columns (0.17 degrees
+// apart at 10 Hz), an LD-A's consecutive beams (0.25 degrees). One column's
+// lasers fan out over 27 degrees of elevation and 19 of azimuth, and cast as
+// packets they were slower on both scenes (docs/benchmarks.md). A lane's
+// answer does not depend on the other lanes (LaserSceneTest), so neither does
+// the output on how packets are formed.
+void LaserSimulator::CastPackets(const Unit& u, TileScratch& t) const {
+  constexpr std::size_t kPacket = LaserScene::kPacket;
+  const std::size_t n = t.rays.size();
+  t.by_laser.resize(n);
+  if (u.hdl) {
+    std::array<std::uint32_t, 2 * Hdl64eModel::kLasersPerBlock + 1> first{};
+    for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(t.firings[i]->beam) + 1];
+    for (std::size_t l = 1; l < first.size(); ++l) first[l] += first[l - 1];
+    for (std::size_t i = 0; i < n; ++i) {
+      t.by_laser[first[static_cast<std::size_t>(t.firings[i]->beam)]++] =
+          static_cast<std::uint32_t>(i);
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) t.by_laser[i] = static_cast<std::uint32_t>(i);
+  }
+  std::array<SceneRay, kPacket> rays;
+  std::array<TrueHit, kPacket> hits;
+  for (std::size_t k = 0; k < n;) {
+    // A packet: up to kPacket firings of one laser (any beams of an LD-A).
+    std::size_t m = 0;
+    const int beam = t.firings[t.by_laser[k]]->beam;
+    for (; m < kPacket && k + m < n; ++m) {
+      const std::uint32_t i = t.by_laser[k + m];
+      if (u.hdl && t.firings[i]->beam != beam) break;
+      rays[m] = t.rays[i];
+    }
+    scene_.CastPacket(std::span(rays.data(), m), std::span(hits.data(), m));
+    for (std::size_t j = 0; j < m; ++j) t.hits[t.by_laser[k + j]] = hits[j];
+    k += m;
   }
 }
 
@@ -258,31 +316,27 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
 
   // Every firing of every sensor in the interval, then one parallel cast.
   // Scratch kept across calls: fresh buffers of this size cost page faults.
-  std::vector<Packet>& packets = scratch_packets_;
+  std::vector<Tile>& tiles = scratch_tiles_;
   workers_->arena.execute([&] {
     GatherFirings(t_begin_s, t_end_s);
     scene_.Update(world, t_begin_s, t_end_s, options_.motion_step_s, scratch_coverage_);
-    // Packets of one sensor's consecutive firings (coherent rays), cut every
-    // kPacket firings from the sensor's first in the window, whatever the
-    // blocks (their number follows the thread count).
-    packets.clear();
+    // Tiles of one sensor's consecutive firings, cut every TileSize firings from
+    // the sensor's first in the window, whatever the blocks (their number
+    // follows the thread count): so are the packets within them.
+    tiles.clear();
     int unit = -1;
     for (std::size_t b = 0; b < blocks_.size(); ++b) {
       const Block& block = *blocks_[b];
+      const std::size_t size = TileSize(units_[static_cast<std::size_t>(block.unit)]->hdl.has_value());
       for (std::size_t j = 0; j < block.firings.size(); ++j) {
-        if (block.unit != unit || packets.back().count == LaserScene::kPacket) {
-          packets.push_back({.block = b, .first = j, .count = 0});
+        if (block.unit != unit || tiles.back().count == size) {
+          tiles.push_back({.block = b, .first = j, .count = 0});
           unit = block.unit;
         }
-        ++packets.back().count;
+        ++tiles.back().count;
       }
     }
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, packets.size(), 16),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t p = range.begin(); p != range.end(); ++p) {
-                          CastFirings(packets[p]);
-                        }
-                      });
+    tbb::parallel_for(std::size_t{0}, tiles.size(), [&](std::size_t k) { CastFirings(tiles[k]); });
   });
 
   // Into frames, in firing order per sensor.

@@ -110,12 +110,14 @@ class LaserSimulator {
   struct Unit;     // one sensor's model and unfinished frame
   struct Workers;  // the threads, kept from call to call
   struct Block;    // the firings of one sensor in part of a window
-  struct Packet;   // firings cast together
+  struct Tile;     // firings cast together
+  struct TileScratch;  // one thread's buffers for a tile
   void GatherFirings(double t_begin_s, double t_end_s);
   void AppendColumn(Unit& unit, const LaserSensor& sensor, std::int64_t column,
                     const LaserReturn* by_laser, LaserOutput* out);
   TrueHit CastDivergent(const Unit& unit, const BeamDivergence& beam, const SceneRay& ray) const;
-  void CastFirings(const Packet& packet) const;
+  void CastFirings(const Tile& tile) const;
+  void CastPackets(const Unit& unit, TileScratch& scratch) const;
   LaserScene scene_;
   std::vector<LaserSensor> sensors_;
   std::vector<std::unique_ptr<Unit>> units_;
@@ -123,7 +125,7 @@ class LaserSimulator {
   bool started_{false};
   double next_begin_s_{0.0};
   std::int64_t firings_{0};
-  std::vector<Packet> scratch_packets_;
+  std::vector<Tile> scratch_tiles_;
   std::vector<RayCoverage> scratch_coverage_;  // by sensor
   std::vector<std::unique_ptr<Block>> blocks_;  // by sensor, then time
   std::unique_ptr<Workers> workers_;

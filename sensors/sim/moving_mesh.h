@@ -88,13 +88,14 @@ class MovingMesh {
   };
   /// A ray with what every chunk test needs of it, computed once.
   struct Ray {
+    Ray() = default;
     Ray(const Eigen::Vector3f& origin_in, const Eigen::Vector3f& direction_in, double t_s_in)
         : origin(origin_in), direction(direction_in), inv_direction(direction_in.cwiseInverse()),
           t_s(t_s_in) {}
-    Eigen::Vector3f origin;
-    Eigen::Vector3f direction;
-    Eigen::Vector3f inv_direction;
-    double t_s;  ///< Firing time.
+    Eigen::Vector3f origin{Eigen::Vector3f::Zero()};
+    Eigen::Vector3f direction{Eigen::Vector3f::UnitX()};
+    Eigen::Vector3f inv_direction{Eigen::Vector3f::UnitX()};
+    double t_s{0.0};  ///< Firing time.
   };
   /// The nearest front-facing point of chunk c as posed at ray.t_s along
   /// origin + s * direction with tnear <= s < tfar, if any.

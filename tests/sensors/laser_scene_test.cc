@@ -110,9 +110,10 @@ TEST(LaserSceneTest, TreeLetsTheConfiguredShareThrough) {
 
 // CastPacket against Cast on every firing of an HDL-64E among the plaza's
 // walking people, with a tree's foliage (passes and draws) and a wall: in
-// packets of 16 consecutive firings, as LaserSimulator forms them, and in
-// packets of 1 to 16 firings spread over the revolution, to show that a
-// lane's answer does not depend on its packet's other rays.
+// packets of one laser's 16 consecutive firings, as LaserSimulator forms
+// them, of 16 consecutive firings (one column's lasers), and of 1 to 16
+// firings spread over the revolution, to show that a lane's answer does not
+// depend on its packet's other rays.
 TEST(LaserSceneTest, PacketsGiveWhatEachRayCastAloneGives) {
   SceneConfig scene;
   scene.walls.push_back({.name = "north", .from_m = {-5, 21}, .to_m = {25, 21}});
@@ -162,6 +163,19 @@ TEST(LaserSceneTest, PacketsGiveWhatEachRayCastAloneGives) {
         on_foliage += a.label.id == 3;
       }
     };
+    // One laser over consecutive columns.
+    for (int laser = 0; laser < 64; ++laser) {
+      std::vector<std::size_t> lanes;
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        if (firings[i].beam != laser) continue;
+        lanes.push_back(i);
+        if (lanes.size() == LaserScene::kPacket) {
+          expect_same(lanes);
+          lanes.clear();
+        }
+      }
+      if (!lanes.empty()) expect_same(lanes);
+    }
     for (std::size_t first = 0; first < rays.size(); first += LaserScene::kPacket) {
       std::vector<std::size_t> lanes;
       for (std::size_t i = first; i < std::min(rays.size(), first + LaserScene::kPacket); ++i) {
