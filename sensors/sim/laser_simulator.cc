@@ -327,7 +327,8 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
     int unit = -1;
     for (std::size_t b = 0; b < blocks_.size(); ++b) {
       const Block& block = *blocks_[b];
-      const std::size_t size = TileSize(units_[static_cast<std::size_t>(block.unit)]->hdl.has_value());
+      const Unit& block_unit = *units_[static_cast<std::size_t>(block.unit)];
+      const std::size_t size = TileSize(block_unit.hdl.has_value());
       for (std::size_t j = 0; j < block.firings.size(); ++j) {
         if (block.unit != unit || tiles.back().count == size) {
           tiles.push_back({.block = b, .first = j, .count = 0});
