@@ -60,13 +60,15 @@ struct LaserSimulator::Tile {
   std::size_t first;
   std::size_t count;
 };
+namespace {
 // An HDL-64E's tile is 16 columns, so that a packet is one laser over 16
 // columns; an LD-A's 16 packets of consecutive beams, so that the two threads
 // share a 1080-beam scan evenly.
-std::size_t TileSize(bool hdl64e) {
+constexpr std::size_t TileSize(bool hdl64e) {
   return hdl64e ? LaserScene::kPacket * 2 * Hdl64eModel::kLasersPerBlock
                 : LaserScene::kPacket * 16;
 }
+}  // namespace
 
 LaserSimulator::LaserSimulator(const SceneConfig& scene, std::vector<LaserSensor> sensors,
                                std::uint64_t master_seed, const LaserSimulatorOptions& options)
