@@ -136,6 +136,36 @@ std::vector<LaserSweep> SweepsInRoom(const Hdl64eConfig& config, double duration
                   duration_s);
 }
 
+// The detection law rho / d^k >= 0.1 / R10^k (k from the data sheet's 50 m at
+// 10 % and 120 m at 80 %) and the intensity 255 rho (R / max(d, R))^k with
+// the reference range R = 10 m, on both sides of R: bright and dim targets
+// near (among them one dim enough to be lost at 8 m), and bright ones far.
+TEST(Hdl64eModelTest, DetectionAndIntensityFollowTheRangeLaw) {
+  Hdl64eConfig config;
+  config.range_noise_sigma_m = 0.0;
+  config.dropout_probability = 0.0;
+  const Hdl64eModel m(config, LoadHdl64eCalibration(config));
+  const double k = std::log(0.8 / 0.1) / std::log(120.0 / 50.0);
+  struct Case {
+    double d_m, rho;
+  };
+  for (const Case c : {Case{5.0, 0.4}, Case{8.0, 0.01}, Case{8.0, 0.0015}, Case{8.0, 0.001},
+                       Case{10.0, 0.4}, Case{30.0, 0.4}, Case{49.0, 0.1}, Case{52.0, 0.1},
+                       Case{100.0, 0.8}}) {
+    Firing f;
+    TrueHit hit{.hit = true, .distance_m = c.d_m, .reflectivity = c.rho, .cos_incidence = 1.0,
+                .label = {}};
+    const LaserReturn r = m.Measure(f, hit, FiringRng(1, 0));
+    const bool seen = c.rho / std::pow(c.d_m, k) >= 0.1 / std::pow(50.0, k);
+    ASSERT_EQ(r.has_return, seen) << c.d_m << " m, " << c.rho;
+    if (!seen) continue;
+    EXPECT_NEAR(r.range_m, c.d_m, 0.002) << c.d_m << " m, " << c.rho;
+    const double falloff = std::pow(10.0 / std::max(c.d_m, 10.0), k);
+    const long expected = std::clamp(std::lround(255.0 * c.rho * falloff), 1L, 255L);
+    EXPECT_EQ(r.intensity, expected) << c.d_m << " m, " << c.rho;
+  }
+}
+
 TEST(Hdl64eSimulationTest, EachRingsElevationMatchesTheCalibration) {
   const std::vector<LaserSweep> sweeps = SweepsInRoom(Noiseless(), 0.15);
   ASSERT_EQ(sweeps.size(), 1u);
