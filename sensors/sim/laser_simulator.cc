@@ -8,6 +8,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
 #include "base/check.h"
@@ -48,9 +49,12 @@ struct LaserSimulator::Block {
   Block(int unit_in, const RayCoverage& empty) : unit(unit_in), coverage(empty) {}
   int unit;
   std::vector<Firing> firings;
-  std::vector<LaserReturn> returns;  // parallel to firings
   RayCoverage coverage;
 };
+
+// Tiles in flight (being cast, or cast and waiting to go into frames) per
+// thread: each holds its returns in one of as many buffers.
+constexpr std::size_t kLiveTilesPerThread = 4;
 
 // Up to TileSize consecutive firings of one sensor, cast together (CastFirings),
 // from firing `first` of block `block` on (through the blocks after it where
@@ -68,6 +72,7 @@ constexpr std::size_t TileSize(bool hdl64e) {
   return hdl64e ? LaserScene::kPacket * 2 * Hdl64eModel::kLasersPerBlock
                 : LaserScene::kPacket * 16;
 }
+constexpr std::size_t kMaxTileSize = std::max(TileSize(true), TileSize(false));
 }  // namespace
 
 LaserSimulator::LaserSimulator(const SceneConfig& scene, std::vector<LaserSensor> sensors,
@@ -121,28 +126,25 @@ TrueHit LaserSimulator::CastDivergent(const Unit& u, const BeamDivergence& beam,
 // poses and hits are too large for a worker's stack.
 struct LaserSimulator::TileScratch {
   std::vector<const Firing*> firings;
-  std::vector<LaserReturn*> returns;
   std::vector<SceneRay> rays;
   std::vector<Eigen::Isometry3d> moving_poses;
   std::vector<TrueHit> hits;
   std::vector<std::uint32_t> by_laser;  // the tile's firings, laser after laser
 };
 
-// Casts and measures the tile's firings, all of one sensor, into the blocks'
-// returns: in packets (CastPackets), a divergent beam as its own packet of
+// Casts and measures the tile's firings, all of one sensor, into `returns`
+// (one per firing, in order): in packets (CastPackets), a divergent beam as its own packet of
 // sub-rays.
-void LaserSimulator::CastFirings(const Tile& tile) const {
+void LaserSimulator::CastFirings(const Tile& tile, LaserReturn* returns) const {
   thread_local TileScratch t;
   const auto n = tile.count;
   t.firings.resize(n);
-  t.returns.resize(n);
   for (std::size_t i = 0, b = tile.block, j = tile.first; i < n; ++i, ++j) {
     while (j == blocks_[b]->firings.size()) {
       ++b;
       j = 0;
     }
     t.firings[i] = &blocks_[b]->firings[j];
-    t.returns[i] = &blocks_[b]->returns[j];
   }
   const Unit& u = *units_[static_cast<std::size_t>(blocks_[tile.block]->unit)];
   const LaserSensor& sensor = sensors_[static_cast<std::size_t>(u.id)];
@@ -173,7 +175,7 @@ void LaserSimulator::CastFirings(const Tile& tile) const {
   for (std::size_t i = 0; i < n; ++i) {
     const Firing& f = *t.firings[i];
     const FiringRng rng(u.noise_key, static_cast<std::uint64_t>(f.index));
-    LaserReturn& r = *t.returns[i];
+    LaserReturn& r = returns[i];
     r = u.lda ? u.lda->Measure(f, t.hits[i], rng) : u.hdl->Measure(f, t.hits[i], rng);
     if (r.has_return) r.p_W = pose(i) * r.p_S;
   }
@@ -302,13 +304,83 @@ void LaserSimulator::GatherFirings(double t_begin_s, double t_end_s) {
         block.coverage.Add(origin_W, subrays[static_cast<std::size_t>(j)], f.t_s);
       }
     }
-    // Every return is written by the cast: only a longer block constructs any.
-    block.returns.resize(block.firings.size());
   });
   for (std::size_t i = 0; i < scratch_coverage_.size(); ++i) {
     scratch_coverage_[i].Clear(centres[i]);
   }
   for (const auto& block : blocks_) scratch_coverage_[block->unit].Merge(block->coverage);
+}
+
+// Appends the returns of firings [begin, end) of `block`, one sensor's in
+// firing order (returns[0] that of firing `begin`), to that sensor's scan or
+// sweep, and completed ones to `out`.
+void LaserSimulator::AppendFirings(const Block& block, std::size_t begin, std::size_t end,
+                                   const LaserReturn* returns, LaserOutput* out) {
+  Unit& u = *units_[static_cast<std::size_t>(block.unit)];
+  const LaserSensor& sensor = sensors_[u.id];
+  const std::vector<Firing>& firings = block.firings;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Firing& f = firings[i];
+    if (u.lda) {
+      const LdaConfig& c = u.lda->config();
+      const std::int64_t scan = f.index / c.num_beams;
+      if (!u.scan || u.scan->index != scan) {
+        u.scan.emplace();
+        u.scan->sensor_id = u.id;
+        u.scan->sensor_name = sensor.name;
+        u.scan->index = scan;
+        u.scan->X_WS = sensor.PoseAt(f.t_s);
+        u.scan->angle_min_deg = c.angle_min_deg();
+        u.scan->angle_increment_deg = c.angle_increment_deg();
+        u.scan->returns.reserve(c.num_beams);
+      }
+      if (u.scan->returns.empty()) u.scan->t_start_s = f.t_s;
+      u.scan->returns.push_back(returns[i - begin]);
+      // A scan begun before the first interval is short: only whole ones count.
+      if (f.beam == c.num_beams - 1 && static_cast<int>(u.scan->returns.size()) == c.num_beams) {
+        u.scan->t_end_s = f.t_s;
+        out->scans.push_back(std::move(*u.scan));
+        u.scan.reset();
+      }
+      continue;
+    }
+    // Hdl64eModel has 2 x kLasersPerBlock lasers: a shift, not a division.
+    constexpr int kLasers = 2 * Hdl64eModel::kLasersPerBlock;
+    const std::int64_t column = f.index / kLasers;
+    // A whole column in the range goes to the sweep straight from it; one cut
+    // by the range's edge is gathered firing by firing (one begun before the
+    // first interval stays incomplete).
+    if (f.beam == 0 && i + kLasers <= end &&
+        firings[i + kLasers - 1].index == f.index + kLasers - 1) {
+      u.column = column;
+      u.column_count = 0;
+      AppendColumn(u, sensor, column, &returns[i - begin], out);
+      i += kLasers - 1;
+      continue;
+    }
+    if (column != u.column) {
+      u.column = column;
+      u.column_count = 0;
+    }
+    u.column_returns[static_cast<std::size_t>(f.beam)] = returns[i - begin];
+    if (++u.column_count == kLasers) {
+      u.column_count = 0;
+      AppendColumn(u, sensor, column, u.column_returns.data(), out);
+    }
+  }
+}
+
+// The tile's returns, one per firing, into frames (AppendFirings), block by
+// block.
+void LaserSimulator::AppendTile(const Tile& tile, const LaserReturn* returns, LaserOutput* out) {
+  firings_ += static_cast<std::int64_t>(tile.count);
+  for (std::size_t b = tile.block, j = tile.first, left = tile.count; left > 0; ++b, j = 0) {
+    const Block& block = *blocks_[b];
+    const std::size_t end = std::min(block.firings.size(), j + left);
+    AppendFirings(block, j, end, returns, out);
+    returns += end - j;
+    left -= end - j;
+  }
 }
 
 LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, double t_end_s) {
@@ -319,6 +391,7 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
   // Every firing of every sensor in the interval, then one parallel cast.
   // Scratch kept across calls: fresh buffers of this size cost page faults.
   std::vector<Tile>& tiles = scratch_tiles_;
+  LaserOutput out;
   workers_->arena.execute([&] {
     GatherFirings(t_begin_s, t_end_s);
     scene_.Update(world, t_begin_s, t_end_s, options_.motion_step_s, scratch_coverage_);
@@ -339,68 +412,33 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
         ++tiles.back().count;
       }
     }
-    tbb::parallel_for(std::size_t{0}, tiles.size(), [&](std::size_t k) { CastFirings(tiles[k]); });
+    // Tiles are cast in parallel and go into frames in order (sensor, then
+    // time) while later ones are cast: putting a window's returns into its
+    // frames after the cast left all threads but one idle for a sixth of the
+    // time. Tile k's returns live in buffer k % live until they are in their
+    // frames: tile k + live enters only after k has left (at most `live`
+    // tiles in flight, leaving in order). Buffers of a tile, not of a window:
+    // its returns are still in cache when they are copied.
+    const std::size_t live =
+        kLiveTilesPerThread * static_cast<std::size_t>(workers_->arena.max_concurrency());
+    scratch_returns_.resize(live * kMaxTileSize);
+    const auto buffer = [&](std::size_t k) { return &scratch_returns_[k % live * kMaxTileSize]; };
+    std::size_t next = 0;
+    tbb::parallel_pipeline(
+        live,
+        tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
+                                            [&](tbb::flow_control& control) -> std::size_t {
+                                              if (next == tiles.size()) control.stop();
+                                              return next++;
+                                            }) &
+            tbb::make_filter<std::size_t, std::size_t>(tbb::filter_mode::parallel,
+                                                       [&](std::size_t k) {
+                                                         CastFirings(tiles[k], buffer(k));
+                                                         return k;
+                                                       }) &
+            tbb::make_filter<std::size_t, void>(tbb::filter_mode::serial_in_order,
+                                                [&](std::size_t k) { AppendTile(tiles[k], buffer(k), &out); }));
   });
-
-  // Into frames, in firing order per sensor.
-  LaserOutput out;
-  for (const auto& block : blocks_) {
-    Unit& u = *units_[static_cast<std::size_t>(block->unit)];
-    const LaserSensor& sensor = sensors_[u.id];
-    const std::vector<Firing>& firings = block->firings;
-    const std::vector<LaserReturn>& returns = block->returns;
-    firings_ += static_cast<std::int64_t>(firings.size());
-    for (std::size_t i = 0; i < firings.size(); ++i) {
-      const Firing& f = firings[i];
-      if (u.lda) {
-        const LdaConfig& c = u.lda->config();
-        const std::int64_t scan = f.index / c.num_beams;
-        if (!u.scan || u.scan->index != scan) {
-          u.scan.emplace();
-          u.scan->sensor_id = u.id;
-          u.scan->sensor_name = sensor.name;
-          u.scan->index = scan;
-          u.scan->X_WS = sensor.PoseAt(f.t_s);
-          u.scan->angle_min_deg = c.angle_min_deg();
-          u.scan->angle_increment_deg = c.angle_increment_deg();
-          u.scan->returns.reserve(c.num_beams);
-        }
-        if (u.scan->returns.empty()) u.scan->t_start_s = f.t_s;
-        u.scan->returns.push_back(returns[i]);
-        // A scan begun before the first interval is short: only whole ones count.
-        if (f.beam == c.num_beams - 1 &&
-            static_cast<int>(u.scan->returns.size()) == c.num_beams) {
-          u.scan->t_end_s = f.t_s;
-          out.scans.push_back(std::move(*u.scan));
-          u.scan.reset();
-        }
-        continue;
-      }
-      // Hdl64eModel has 2 x kLasersPerBlock lasers: a shift, not a division.
-      constexpr int kLasers = 2 * Hdl64eModel::kLasersPerBlock;
-      const std::int64_t column = f.index / kLasers;
-      // A whole column in the block goes to the sweep straight from it; one cut
-      // by the block's or the window's edge is gathered firing by firing (one
-      // begun before the first interval stays incomplete).
-      if (f.beam == 0 && i + kLasers <= firings.size() &&
-          firings[i + kLasers - 1].index == f.index + kLasers - 1) {
-        u.column = column;
-        u.column_count = 0;
-        AppendColumn(u, sensor, column, &returns[i], &out);
-        i += kLasers - 1;
-        continue;
-      }
-      if (column != u.column) {
-        u.column = column;
-        u.column_count = 0;
-      }
-      u.column_returns[static_cast<std::size_t>(f.beam)] = returns[i];
-      if (++u.column_count == kLasers) {
-        u.column_count = 0;
-        AppendColumn(u, sensor, column, u.column_returns.data(), &out);
-      }
-    }
-  }
   return out;
 }
 

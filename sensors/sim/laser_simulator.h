@@ -113,10 +113,13 @@ class LaserSimulator {
   struct Tile;     // firings cast together
   struct TileScratch;  // one thread's buffers for a tile
   void GatherFirings(double t_begin_s, double t_end_s);
+  void AppendFirings(const Block& block, std::size_t begin, std::size_t end,
+                     const LaserReturn* returns, LaserOutput* out);
+  void AppendTile(const Tile& tile, const LaserReturn* returns, LaserOutput* out);
   void AppendColumn(Unit& unit, const LaserSensor& sensor, std::int64_t column,
                     const LaserReturn* by_laser, LaserOutput* out);
   TrueHit CastDivergent(const Unit& unit, const BeamDivergence& beam, const SceneRay& ray) const;
-  void CastFirings(const Tile& tile) const;
+  void CastFirings(const Tile& tile, LaserReturn* returns) const;
   void CastPackets(const Unit& unit, TileScratch& scratch) const;
   LaserScene scene_;
   std::vector<LaserSensor> sensors_;
@@ -126,6 +129,7 @@ class LaserSimulator {
   double next_begin_s_{0.0};
   std::int64_t firings_{0};
   std::vector<Tile> scratch_tiles_;
+  std::vector<LaserReturn> scratch_returns_;  // the returns of the tiles in flight
   std::vector<RayCoverage> scratch_coverage_;  // by sensor
   std::vector<std::unique_ptr<Block>> blocks_;  // by sensor, then time
   std::unique_ptr<Workers> workers_;
