@@ -12,7 +12,8 @@ void SweepRange::Serialize(Archive& a) {
   a.Visit("count", &count, Between(0, 100000));
   a.Visit("step", &step, NonNegative());
   a.Require((count > 0) != (step > 0), "a range takes either count (>= 1) or step (> 0)");
-  a.Require(step == 0 || to >= from, "a range with a step needs to >= from");
+  a.Require(step == 0 || to >= from, "a range with a step needs to >= from",
+            {{"to", to}, {"from", from}});
   a.Require(step == 0 || (to - from) / step <= 100000, "the range has more than 100000 values");
 }
 

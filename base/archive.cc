@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "base/check.h"
 #include "base/input_error.h"
 #include "base/number_text.h"
 
@@ -592,6 +593,17 @@ void Archive::Require(bool condition, const std::string& message) {
   impl_->Fail(impl_->top().node, impl_->top().path, message);
 }
 
+void Archive::Require(bool condition, const std::string& message,
+                      std::initializer_list<std::pair<std::string_view, double>> values) {
+  if (condition || !impl_->reading) return;
+  FOOTFALL_CHECK(values.size() > 0);
+  std::string got = "; got";
+  for (const auto& [key, value] : values) {
+    got += (got.size() > 5 ? ", " : " ") + std::string(key) + " " + ShortestText(value);
+  }
+  FailAt(values.begin()->first, message + got);
+}
+
 bool Archive::Has(std::string_view key) const {
   if (!impl_->reading) return false;
   const YAML::Node& map = impl_->frames.back().node;
@@ -605,6 +617,21 @@ std::string Archive::Where(std::string_view key) const {
   if (!node.IsDefined()) return impl_->Where(frame.node, frame.path) + ": " + frame.path;
   const std::string path = Child(frame.path, key);
   return impl_->Where(node, path) + ": " + path;
+}
+
+void KeyPlaces::Read(const Archive& a, std::initializer_list<std::string_view> keys) {
+  if (!a.reading()) return;
+  // An absent key (its default) is placed at its mapping: "FILE:L:C: MAP.KEY".
+  for (std::string_view key : keys) {
+    std::string where = a.Where(key);
+    if (!a.Has(key)) where += (where.ends_with(": ") ? "" : ".") + std::string(key);
+    places_.insert_or_assign(std::string(key), std::move(where));
+  }
+}
+
+std::string KeyPlaces::Of(std::string_view key, const std::string& path) const {
+  const auto it = places_.find(key);
+  return it == places_.end() ? path : it->second;
 }
 
 void Archive::FailAt(std::string_view key, const std::string& message) {

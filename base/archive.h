@@ -3,10 +3,14 @@
 #include <concepts>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <initializer_list>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -152,6 +156,12 @@ class Archive {
   /// A cross-field check: when reading and `condition` is false, throws an
   /// InputError located at the mapping being read ("FILE:L:C: crowd: MESSAGE").
   void Require(bool condition, const std::string& message);
+  /// A cross-field check on numeric keys: as Require, but located at the
+  /// first key's value and giving every key's value read, e.g.
+  /// "FILE:L:C: tracker.r_out_m: r_out_m must exceed r_in_m (Eq. 5); got
+  /// r_out_m 0.4, r_in_m 0.5".
+  void Require(bool condition, const std::string& message,
+               std::initializer_list<std::pair<std::string_view, double>> values);
   /// Throws the located error of Require at the value of `key` in the current
   /// mapping (or at the mapping, when the key is absent).
   [[noreturn]] void FailAt(std::string_view key, const std::string& message);
@@ -195,6 +205,22 @@ class Archive {
   std::string Text() const;
 
   std::unique_ptr<Impl> impl_;
+};
+
+/// Where some keys of a mapping were read, for errors found only after
+/// reading (a crowd's edges against its network): a member of the mapping's
+/// struct, filled by its Serialize, never written.
+class KeyPlaces {
+ public:
+  /// Reading: remembers Archive::Where of each of `keys` in the current
+  /// mapping. Writing: nothing.
+  void Read(const Archive& a, std::initializer_list<std::string_view> keys);
+  /// "FILE:LINE:COLUMN: KEY.PATH" of `key` as read, or `path` (its key path)
+  /// for a value that was not read from a document.
+  std::string Of(std::string_view key, const std::string& path) const;
+
+ private:
+  std::map<std::string, std::string, std::less<>> places_;
 };
 
 /// Reads `file` into a T, e.g. ReadYamlFile<Scenario>("hall.yaml", {"seed=3"}).

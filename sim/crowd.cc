@@ -94,70 +94,74 @@ NetworkIndex IndexNetwork() {
   return index;
 }
 
+// Each message starts with where its key was read: "FILE:L:C: crowd.KEY".
 void CheckNetworkNames(const CrowdConfig& config, const NetworkIndex& net) {
   const std::string in_net = " (network " + config.network.string() + ")";
-  const auto check_walkable = [&](const std::string& key, const std::string& edge) {
+  const auto check_walkable = [&](const std::string& where, const std::string& edge) {
     if (!net.edges.contains(edge)) {
-      throw InputError("crowd." + key + ": edge '" + edge + "' is not in the network" + in_net);
+      throw InputError(where + ": edge '" + edge + "' is not in the network" + in_net);
     }
     if (!net.pedestrian_lane.contains(edge)) {
-      throw InputError("crowd." + key + ": edge '" + edge +
-                       "' has no lane that allows pedestrians" + in_net);
+      throw InputError(where + ": edge '" + edge + "' has no lane that allows pedestrians" +
+                       in_net);
+    }
+  };
+  // SUMO would silently move a person or stop beyond its edge to the end.
+  const auto check_pos = [&](const std::string& where, double pos_m, const std::string& edge) {
+    const double length_m = net.pedestrian_lane_length_m.at(edge);
+    if (pos_m > length_m) {
+      throw InputError(where + ": " + ShortestText(pos_m) + " is beyond the end of edge '" +
+                       edge + "'; expected <= " + ShortestText(length_m) + in_net);
     }
   };
   for (std::size_t i = 0; i < config.gates.size(); ++i) {
-    for (const std::string& e : SplitNames(config.gates[i].edges)) {
-      check_walkable("gates." + std::to_string(i) + ".edges", e);
-    }
+    const GateConfig& g = config.gates[i];
+    const std::string where = g.places.Of("edges", "crowd.gates." + std::to_string(i) + ".edges");
+    for (const std::string& e : SplitNames(g.edges)) check_walkable(where, e);
   }
   for (std::size_t i = 0; i < config.stops.size(); ++i) {
     const StopConfig& s = config.stops[i];
-    const std::string key = "stops." + std::to_string(i);
-    check_walkable(key + ".edge", s.edge);
-    const double length_m = net.pedestrian_lane_length_m.at(s.edge);
-    if (s.end_pos_m > length_m) {
-      throw InputError("crowd." + key + ".end_pos_m: " + ShortestText(s.end_pos_m) +
-                       " is beyond the end of edge '" + s.edge + "'; expected <= " +
-                       ShortestText(length_m) + in_net);
-    }
+    const std::string key = "crowd.stops." + std::to_string(i) + ".";
+    check_walkable(s.places.Of("edge", key + "edge"), s.edge);
+    check_pos(s.places.Of("end_pos_m", key + "end_pos_m"), s.end_pos_m, s.edge);
   }
   for (std::size_t i = 0; i < config.persons.size(); ++i) {
     const PersonConfig& p = config.persons[i];
-    const std::string key = "persons." + std::to_string(i);
+    const std::string key = "crowd.persons." + std::to_string(i) + ".";
+    const auto where = [&](const std::string& field) { return p.places.Of(field, key + field); };
     const std::vector<std::string> edges = SplitNames(p.edges);
-    for (const std::string& e : edges) check_walkable(key + ".edges", e);
-    if (!p.from.empty()) check_walkable(key + ".from", p.from);
-    if (!p.to.empty()) check_walkable(key + ".to", p.to);
-    // SUMO would silently move a person placed beyond its edge to the end.
-    const auto check_pos = [&](const std::string& field, double pos_m, const std::string& edge) {
-      const double length_m = net.pedestrian_lane_length_m.at(edge);
-      if (pos_m > length_m) {
-        throw InputError("crowd." + key + "." + field + ": " + ShortestText(pos_m) +
-                         " is beyond the end of edge '" + edge + "'; expected <= " +
-                         ShortestText(length_m) + in_net);
-      }
-    };
-    check_pos("depart_pos_m", p.depart_pos_m, edges.empty() ? p.from : edges.front());
-    check_pos("arrival_pos_m", p.arrival_pos_m, edges.empty() ? p.to : edges.back());
+    for (const std::string& e : edges) check_walkable(where("edges"), e);
+    if (!p.from.empty()) check_walkable(where("from"), p.from);
+    if (!p.to.empty()) check_walkable(where("to"), p.to);
+    check_pos(where("depart_pos_m"), p.depart_pos_m, edges.empty() ? p.from : edges.front());
+    check_pos(where("arrival_pos_m"), p.arrival_pos_m, edges.empty() ? p.to : edges.back());
   }
   for (std::size_t i = 0; i < config.vehicle_flows.size(); ++i) {
-    const std::string key = "vehicle_flows." + std::to_string(i) + ".route";
-    for (const std::string& e : SplitNames(config.vehicle_flows[i].route)) {
+    const VehicleFlowConfig& v = config.vehicle_flows[i];
+    const std::string where =
+        v.places.Of("route", "crowd.vehicle_flows." + std::to_string(i) + ".route");
+    for (const std::string& e : SplitNames(v.route)) {
       if (!net.edges.contains(e)) {
-        throw InputError("crowd." + key + ": edge '" + e + "' is not in the network" + in_net);
+        throw InputError(where + ": edge '" + e + "' is not in the network" + in_net);
       }
       if (!net.car_edges.contains(e)) {
-        throw InputError("crowd." + key + ": edge '" + e +
-                         "' has no lane that allows passenger cars" + in_net);
+        throw InputError(where + ": edge '" + e + "' has no lane that allows passenger cars" +
+                         in_net);
       }
     }
   }
 }
 
-// Where the demand of `source` (PersonTrip::source) came from, for messages.
-std::string SourceKey(int source) {
-  return source < 0 ? "crowd.persons." + std::to_string(-1 - source)
-                    : "crowd.pedestrian_flows." + std::to_string(source);
+// Where the demand of `source` (PersonTrip::source) was read, for messages: a
+// person's route (edges, or from), a flow's origin.
+std::string SourceKey(const CrowdConfig& config, int source) {
+  if (source >= 0) {
+    return config.pedestrian_flows[static_cast<std::size_t>(source)].places.Of(
+        "from", "crowd.pedestrian_flows." + std::to_string(source) + ".from");
+  }
+  const PersonConfig& p = config.persons[static_cast<std::size_t>(-1 - source)];
+  const std::string field = SplitNames(p.edges).empty() ? "from" : "edges";
+  return p.places.Of(field, "crowd.persons." + std::to_string(-1 - source) + "." + field);
 }
 
 // SUMO routes a person when it departs, and would fail mid-run on a
@@ -170,8 +174,8 @@ void CheckRoutes(const CrowdConfig& config, const Demand& demand) {
   const auto check_walk = [&](int source, const std::string& from, const std::string& to) {
     if (walkable.contains({from, to})) return;
     if (libsumo::Simulation::findIntermodalRoute(from, to).empty()) {
-      throw InputError(SourceKey(source) + ": there is no walking route from edge '" + from +
-                       "' to edge '" + to + "'" + in_net);
+      throw InputError(SourceKey(config, source) + ": there is no walking route from edge '" +
+                       from + "' to edge '" + to + "'" + in_net);
     }
     walkable.insert({from, to});
   };
@@ -192,9 +196,10 @@ void CheckRoutes(const CrowdConfig& config, const Demand& demand) {
     for (std::size_t k = 0; k + 1 < route.size(); ++k) {
       const std::vector<std::string> direct{route[k], route[k + 1]};
       if (libsumo::Simulation::findRoute(route[k], route[k + 1]).edges != direct) {
-        throw InputError("crowd.vehicle_flows." + std::to_string(i) + ".route: edge '" +
-                         route[k] + "' does not lead on to edge '" + route[k + 1] + "'" +
-                         in_net);
+        throw InputError(config.vehicle_flows[i].places.Of(
+                             "route", "crowd.vehicle_flows." + std::to_string(i) + ".route") +
+                         ": edge '" + route[k] + "' does not lead on to edge '" + route[k + 1] +
+                         "'" + in_net);
       }
     }
   }

@@ -32,9 +32,8 @@ void WalkingSpeedConfig::Serialize(Archive& a) {
   a.Visit("min_mps", &min_mps, AboveUpTo(0, 3));
   a.Visit("max_mps", &max_mps, AboveUpTo(0, 3));
   a.Require(min_mps <= mean_mps && mean_mps <= max_mps,
-            "walking speeds need min_mps <= mean_mps <= max_mps (got " +
-                ShortestText(min_mps) + ", " + ShortestText(mean_mps) + ", " +
-                ShortestText(max_mps) + ")");
+            "walking speeds need min_mps <= mean_mps <= max_mps",
+            {{"min_mps", min_mps}, {"mean_mps", mean_mps}, {"max_mps", max_mps}});
   // The truncated normal is drawn by redrawing outside [min, max]; a range that
   // holds almost none of the distribution would redraw (nearly) forever.
   if (sd_mps > 0) {
@@ -63,6 +62,7 @@ void PersonalSpaceConfig::Serialize(Archive& a) {
 void GateConfig::Serialize(Archive& a) {
   a.Visit("name", &name);
   a.Visit("edges", &edges);
+  places.Read(a, {"edges"});
   a.Require(!name.empty(), "a gate needs a name");
   a.Require(!SplitNames(edges).empty(), "gate '" + name + "' needs at least one edge");
 }
@@ -73,9 +73,11 @@ void StopConfig::Serialize(Archive& a) {
   a.Visit("start_pos_m", &start_pos_m, NonNegative());
   a.Visit("end_pos_m", &end_pos_m, Positive());
   a.Visit("capacity", &capacity, AtLeast(1));
+  places.Read(a, {"edge", "end_pos_m"});
   a.Require(!name.empty(), "a stop needs a name");
   a.Require(SplitNames(edge).size() == 1, "stop '" + name + "' needs exactly one edge");
-  a.Require(end_pos_m > start_pos_m, "stop '" + name + "' needs end_pos_m > start_pos_m");
+  a.Require(end_pos_m > start_pos_m, "stop '" + name + "' needs end_pos_m > start_pos_m",
+            {{"end_pos_m", end_pos_m}, {"start_pos_m", start_pos_m}});
 }
 
 void PedestrianFlowConfig::Serialize(Archive& a) {
@@ -88,8 +90,11 @@ void PedestrianFlowConfig::Serialize(Archive& a) {
   a.Visit("visit_fraction", &visit_fraction, Between(0, 1));
   a.Visit("dwell_min_s", &dwell_min_s, NonNegative());
   a.Visit("dwell_max_s", &dwell_max_s, NonNegative());
-  a.Require(end_s > begin_s, "a flow needs end_s > begin_s");
-  a.Require(dwell_max_s >= dwell_min_s, "a flow needs dwell_max_s >= dwell_min_s");
+  places.Read(a, {"from"});
+  a.Require(end_s > begin_s, "a flow needs end_s > begin_s",
+            {{"end_s", end_s}, {"begin_s", begin_s}});
+  a.Require(dwell_max_s >= dwell_min_s, "a flow needs dwell_max_s >= dwell_min_s",
+            {{"dwell_max_s", dwell_max_s}, {"dwell_min_s", dwell_min_s}});
 }
 
 void PersonConfig::Serialize(Archive& a) {
@@ -101,6 +106,7 @@ void PersonConfig::Serialize(Archive& a) {
   a.Visit("depart_pos_m", &depart_pos_m, NonNegative());
   a.Visit("arrival_pos_m", &arrival_pos_m, NonNegative());
   a.Visit("pair", &pair);
+  places.Read(a, {"edges", "from", "to", "depart_pos_m", "arrival_pos_m"});
   const bool by_edges = !SplitNames(edges).empty();
   const bool by_ends = !from.empty() || !to.empty();
   a.Require(by_edges != by_ends, "a person needs either edges or from and to");
@@ -117,8 +123,10 @@ void VehicleFlowConfig::Serialize(Archive& a) {
   a.Visit("width_m", &width_m, AboveUpTo(0, 4));
   a.Visit("height_m", &height_m, AboveUpTo(0, 5));
   a.Visit("max_speed_mps", &max_speed_mps, AboveUpTo(0, 70));
+  places.Read(a, {"route"});
   a.Require(!SplitNames(route).empty(), "a vehicle flow needs a route");
-  a.Require(end_s > begin_s, "a vehicle flow needs end_s > begin_s");
+  a.Require(end_s > begin_s, "a vehicle flow needs end_s > begin_s",
+            {{"end_s", end_s}, {"begin_s", begin_s}});
 }
 
 void CrowdConfig::Serialize(Archive& a) {

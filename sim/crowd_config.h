@@ -97,6 +97,7 @@ struct PersonalSpaceConfig {
 struct GateConfig {
   std::string name;   ///< @pre unique, not empty
   std::string edges;  ///< Edge ids separated by spaces. @pre at least one
+  KeyPlaces places;   ///< Of `edges`, for the network's checks.
   void Serialize(Archive& a);
 };
 
@@ -113,6 +114,7 @@ struct StopConfig {
   double start_pos_m{0.0};  ///< @pre >= 0
   double end_pos_m{4.0};    ///< @pre > start_pos_m, <= the edge's length
   int capacity{5};          ///< Persons standing at once. @pre >= 1
+  KeyPlaces places;         ///< Of `edge` and `end_pos_m`, for the network's checks.
   void Serialize(Archive& a);
 };
 
@@ -134,6 +136,7 @@ struct PedestrianFlowConfig {
   double visit_fraction{1.0};  ///< Share of single persons who visit. @pre in [0, 1]
   double dwell_min_s{10.0};    ///< Standing time, uniform in [min, max]. @pre >= 0
   double dwell_max_s{60.0};    ///< @pre >= dwell_min_s
+  KeyPlaces places;            ///< Of `from`, for the routes' checks.
   void Serialize(Archive& a);
 };
 
@@ -149,6 +152,8 @@ struct PersonConfig {
   double depart_pos_m{0.0};   ///< Position along the first edge. @pre >= 0
   double arrival_pos_m{0.0};  ///< Position along the last edge. @pre >= 0
   bool pair{false};           ///< A pair side by side (GroupConfig::spacing_m).
+  /// Of the route's and positions' keys, for the network's and routes' checks.
+  KeyPlaces places;
   void Serialize(Archive& a);
 };
 
@@ -165,6 +170,7 @@ struct VehicleFlowConfig {
   double width_m{1.8};       ///< @pre in (0, 4]
   double height_m{1.5};      ///< @pre in (0, 5]
   double max_speed_mps{13.89};  ///< 50 km/h. @pre in (0, 70]
+  KeyPlaces places;             ///< Of `route`, for the network's checks.
   void Serialize(Archive& a);
 };
 

@@ -51,8 +51,10 @@ void FenceConfig::Serialize(Archive& a) {
   a.Visit("material", &material);
   a.Require((to_m - from_m).norm() > 1e-6, "a fence needs from_m and to_m apart");
   a.Require(bar_spacing_m > bar_diameter_m,
-            "bar_spacing_m must exceed bar_diameter_m (bars would overlap)");
-  a.Require(rail_height_m < height_m, "rail_height_m must be below height_m");
+            "bar_spacing_m must exceed bar_diameter_m (bars would overlap)",
+            {{"bar_spacing_m", bar_spacing_m}, {"bar_diameter_m", bar_diameter_m}});
+  a.Require(rail_height_m < height_m, "rail_height_m must be below height_m",
+            {{"rail_height_m", rail_height_m}, {"height_m", height_m}});
 }
 
 void TreeConfig::Serialize(Archive& a) {
@@ -65,7 +67,8 @@ void TreeConfig::Serialize(Archive& a) {
   a.Visit("foliage_transmittance", &foliage_transmittance, Between(0, 1));
   a.Visit("trunk_material", &trunk_material);
   a.Visit("crown_material", &crown_material);
-  a.Require(crown_radius_m > trunk_radius_m, "crown_radius_m must exceed trunk_radius_m");
+  a.Require(crown_radius_m > trunk_radius_m, "crown_radius_m must exceed trunk_radius_m",
+            {{"crown_radius_m", crown_radius_m}, {"trunk_radius_m", trunk_radius_m}});
 }
 
 void MeshConfig::Serialize(Archive& a) {

@@ -47,10 +47,13 @@ void Hdl64eConfig::Serialize(Archive& a) {
   }
   a.Visit("range_resolution_m", &range_resolution_m, Positive());
   a.Require(range_at_80pct_m > range_at_10pct_m,
-            "range_at_80pct_m must exceed range_at_10pct_m (a brighter target is seen farther)");
-  a.Require(max_range_m > min_range_m, "max_range_m must exceed min_range_m");
+            "range_at_80pct_m must exceed range_at_10pct_m (a brighter target is seen farther)",
+            {{"range_at_80pct_m", range_at_80pct_m}, {"range_at_10pct_m", range_at_10pct_m}});
+  a.Require(max_range_m > min_range_m, "max_range_m must exceed min_range_m",
+            {{"max_range_m", max_range_m}, {"min_range_m", min_range_m}});
   // The packet's 16-bit distance in 2 mm units reaches 131 m.
-  a.Require(max_range_m <= 130.0, "max_range_m must be at most 130 (the packet's reach)");
+  a.Require(max_range_m <= 130.0, "max_range_m must be at most 130 (the packet's reach)",
+            {{"max_range_m", max_range_m}});
 }
 
 VelodyneCalibration LoadHdl64eCalibration(const Hdl64eConfig& config) {

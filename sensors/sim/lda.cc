@@ -15,8 +15,10 @@ void LdaConfig::Serialize(Archive& a) {
   a.Visit("range_noise_sigma_m", &range_noise_sigma_m, NonNegative());
   a.Visit("dropout_probability", &dropout_probability, Between(0, 1));
   a.Visit("phase_s", &phase_s, NonNegative());
-  a.Require(max_range_m > min_range_m, "max_range_m must exceed min_range_m");
-  a.Require(phase_s < 1.0 / rate_hz, "phase_s must be below one scan period, 1 / rate_hz");
+  a.Require(max_range_m > min_range_m, "max_range_m must exceed min_range_m",
+            {{"max_range_m", max_range_m}, {"min_range_m", min_range_m}});
+  a.Require(phase_s < 1.0 / rate_hz, "phase_s must be below one scan period, 1 / rate_hz",
+            {{"phase_s", phase_s}, {"rate_hz", rate_hz}});
 }
 
 LdaModel::LdaModel(const LdaConfig& config) : config_(config) {

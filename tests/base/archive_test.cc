@@ -131,6 +131,53 @@ TEST(ArchiveTest, CrossFieldCheckIsLocatedAtItsMapping) {
               ThrowsMessage<InputError>(HasSubstr("count must stay below 100")));
 }
 
+struct Interval {
+  double low{0.0};
+  double high{1.0};
+  void Serialize(Archive& a) {
+    a.Visit("low", &low);
+    a.Visit("high", &high);
+    a.Require(high > low, "high must exceed low", {{"high", high}, {"low", low}});
+  }
+};
+
+TEST(ArchiveTest, NumericCrossFieldCheckIsLocatedAtItsKeyAndGivesTheValues) {
+  EXPECT_NO_THROW(ReadYamlText<Interval>("low: 1\nhigh: 2\n", "r.yaml"));
+  EXPECT_THAT([] { ReadYamlText<Interval>("low: 2\nhigh: 1.5\n", "r.yaml"); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("r.yaml:2:7: high: high must exceed low; got high 1.5, low 2")));
+  EXPECT_THAT([] { ReadYamlText<Interval>("low: 2\n", "r.yaml", {"high=-1"}); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("--set high=-1"),
+                                              HasSubstr("got high -1, low 2"))));
+}
+
+struct Placed {
+  std::string edge;
+  double end_m{0.0};
+  KeyPlaces places;
+  void Serialize(Archive& a) {
+    a.Visit("edge", &edge);
+    a.Visit("end_m", &end_m);
+    places.Read(a, {"edge", "end_m"});
+  }
+};
+struct Places {
+  std::vector<Placed> items;
+  void Serialize(Archive& a) { a.Visit("items", &items); }
+};
+
+TEST(ArchiveTest, KeyPlacesGiveWhereEachKeyWasRead) {
+  const Places p = ReadYamlText<Places>("items:\n  - {edge: w0}\n  - {end_m: 3, edge: e1}\n",
+                                        "p.yaml");
+  ASSERT_EQ(p.items.size(), 2u);
+  EXPECT_EQ(p.items[0].places.Of("edge", "x"), "p.yaml:2:12: items.0.edge");
+  // An absent key is placed at its mapping.
+  EXPECT_EQ(p.items[0].places.Of("end_m", "x"), "p.yaml:2:5: items.0.end_m");
+  EXPECT_EQ(p.items[1].places.Of("end_m", "x"), "p.yaml:3:13: items.1.end_m");
+  // A value that was not read has only its key path.
+  EXPECT_EQ(Placed{}.places.Of("edge", "items.2.edge"), "items.2.edge");
+}
+
 TEST(ArchiveTest, InvalidYamlNamesTheLine) {
   EXPECT_THAT([] { ReadYamlText<Outer>("a: [1, 2\nb: 3\n", "s.yaml"); },
               ThrowsMessage<InputError>(AllOf(HasSubstr("s.yaml:"), HasSubstr("not valid YAML"))));

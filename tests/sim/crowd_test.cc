@@ -426,6 +426,7 @@ pedestrian_flows:
   }
 }
 
+// Each message is located where the key was read (FILE:LINE:COLUMN: KEY.PATH).
 TEST(CrowdTest, RejectsEdgesTheNetworkDoesNotHave) {
   const CrowdConfig unknown = ReadYamlText<CrowdConfig>(R"(
 network: tests/data/crowd/plaza.net.xml
@@ -433,7 +434,7 @@ gates: [{name: west, edges: "w0 w9"}, {name: east, edges: e0}]
 )");
   EXPECT_THAT([&] { Crowd c(unknown, 1, 10.0, WorkDir("reject")); },
               ThrowsMessage<InputError>(HasSubstr(
-                  "crowd.gates.0.edges: edge 'w9' is not in the network")));
+                  "<text>:3:29: gates.0.edges: edge 'w9' is not in the network")));
   const CrowdConfig road_gate = ReadYamlText<CrowdConfig>(R"(
 network: tests/data/crowd/plaza.net.xml
 gates: [{name: west, edges: "w0 road"}]
@@ -447,14 +448,14 @@ vehicle_flows: [{route: "w0"}]
 )");
   EXPECT_THAT([&] { Crowd c(footpath_route, 1, 10.0, WorkDir("reject")); },
               ThrowsMessage<InputError>(HasSubstr(
-                  "crowd.vehicle_flows.0.route: edge 'w0' has no lane that allows passenger cars")));
+                  "<text>:3:25: vehicle_flows.0.route: edge 'w0' has no lane that allows passenger cars")));
   const CrowdConfig long_stop = ReadYamlText<CrowdConfig>(R"(
 network: tests/data/crowd/plaza.net.xml
 stops: [{name: s, edge: n1, end_pos_m: 3.5}]
 )");
   EXPECT_THAT([&] { Crowd c(long_stop, 1, 10.0, WorkDir("reject")); },
               ThrowsMessage<InputError>(HasSubstr(
-                  "crowd.stops.0.end_pos_m: 3.5 is beyond the end of edge 'n1'; expected <= 3")));
+                  "<text>:3:40: stops.0.end_pos_m: 3.5 is beyond the end of edge 'n1'; expected <= 3")));
   // A refused Crowd leaves libsumo free for the next one.
   Crowd ok(PlazaCrowd(""), 1, 10.0, WorkDir("reject"));
   ok.Step();
@@ -469,19 +470,20 @@ persons: [{depart_s: 5, from: w0, to: island}]
 )");
   EXPECT_THAT([&] { Crowd c(island, 1, 10.0, WorkDir("unreachable")); },
               ThrowsMessage<InputError>(HasSubstr(
-                  "crowd.persons.0: there is no walking route from edge 'w0' to edge 'island'")));
+                  "<text>:9:31: persons.0.from: there is no walking route from edge 'w0' to edge "
+                  "'island'")));
   const CrowdConfig detour = PlazaCrowd(R"(
 vehicle_flows: [{route: "road road_back", rate_per_min: 60}]
 )");
   EXPECT_THAT([&] { Crowd c(detour, 1, 10.0, WorkDir("unreachable")); },
               ThrowsMessage<InputError>(HasSubstr(
-                  "crowd.vehicle_flows.0.route: edge 'road' does not lead on to edge 'road_back'")));
+                  "<text>:9:25: vehicle_flows.0.route: edge 'road' does not lead on to edge 'road_back'")));
   const CrowdConfig far = PlazaCrowd(R"(
 persons: [{depart_s: 5, from: w0, to: e0, depart_pos_m: 4}]
 )");
   EXPECT_THAT([&] { Crowd c(far, 1, 10.0, WorkDir("unreachable")); },
               ThrowsMessage<InputError>(HasSubstr(
-                  "crowd.persons.0.depart_pos_m: 4 is beyond the end of edge 'w0'; expected <= 3")));
+                  "<text>:9:57: persons.0.depart_pos_m: 4 is beyond the end of edge 'w0'; expected <= 3")));
 }
 
 TEST(CrowdTest, ReportsWhySumoRefusesTheNetwork) {

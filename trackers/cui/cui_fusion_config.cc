@@ -38,7 +38,8 @@ void CuiFusionConfig::Serialize(Archive& a) {
                                {"laser_confidence", laser_confidence},
                                {"accept_confidence", accept_confidence},
                                {"laser_conflict_confidence", laser_conflict_confidence}}) {
-    a.Require(p > 0 && p < 1, std::string(key) + " must lie strictly between 0 and 1");
+    a.Require(p > 0 && p < 1, std::string(key) + " must lie strictly between 0 and 1",
+              {{key, p}});
   }
 }
 

@@ -22,7 +22,8 @@ void CuiLaserConfig::Serialize(Archive& a) {
   a.Visit("foot_gate_m", &foot_gate_m, Positive());
   a.Visit("max_coast_s", &max_coast_s, Positive());
   a.Require(seed_max_speed_mps > seed_min_speed_mps,
-            "seed_max_speed_mps must exceed seed_min_speed_mps");
+            "seed_max_speed_mps must exceed seed_min_speed_mps",
+            {{"seed_max_speed_mps", seed_max_speed_mps}, {"seed_min_speed_mps", seed_min_speed_mps}});
 }
 
 }  // namespace footfall

@@ -10,7 +10,9 @@ void NearestPointConfig::Serialize(Archive& a) {
   a.Visit("static_min_neighbours", &static_min_neighbours, AtLeast(1));
   a.Visit("static_min_each_side", &static_min_each_side, AtLeast(0));
   a.Require(static_min_each_side <= static_min_neighbours,
-            "static_min_each_side must not exceed static_min_neighbours");
+            "static_min_each_side must not exceed static_min_neighbours",
+            {{"static_min_each_side", static_min_each_side},
+             {"static_min_neighbours", static_min_neighbours}});
 }
 
 void MaxDistanceConfig::Serialize(Archive& a) {
@@ -49,8 +51,10 @@ void SdatConfig::Serialize(Archive& a) {
   a.Visit("min_track_duration_s", &min_track_duration_s, NonNegative());
   a.Visit("min_track_displacement_m", &min_track_displacement_m, NonNegative());
   a.Visit("num_threads", &num_threads, AtLeast(0));
-  a.Require(r_out_m > r_in_m, "r_out_m must exceed r_in_m (Eq. 5)");
-  a.Require(gap_data_bin_s <= window_s, "gap_data_bin_s must not exceed window_s");
+  a.Require(r_out_m > r_in_m, "r_out_m must exceed r_in_m (Eq. 5)",
+            {{"r_out_m", r_out_m}, {"r_in_m", r_in_m}});
+  a.Require(gap_data_bin_s <= window_s, "gap_data_bin_s must not exceed window_s",
+            {{"gap_data_bin_s", gap_data_bin_s}, {"window_s", window_s}});
 }
 
 }  // namespace footfall
