@@ -424,20 +424,19 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
     scratch_returns_.resize(live * kMaxTileSize);
     const auto buffer = [&](std::size_t k) { return &scratch_returns_[k % live * kMaxTileSize]; };
     std::size_t next = 0;
+    const auto take = [&](tbb::flow_control& control) -> std::size_t {
+      if (next == tiles.size()) control.stop();
+      return next++;
+    };
+    const auto cast = [&](std::size_t k) {
+      CastFirings(tiles[k], buffer(k));
+      return k;
+    };
+    const auto append = [&](std::size_t k) { AppendTile(tiles[k], buffer(k), &out); };
     tbb::parallel_pipeline(
-        live,
-        tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
-                                            [&](tbb::flow_control& control) -> std::size_t {
-                                              if (next == tiles.size()) control.stop();
-                                              return next++;
-                                            }) &
-            tbb::make_filter<std::size_t, std::size_t>(tbb::filter_mode::parallel,
-                                                       [&](std::size_t k) {
-                                                         CastFirings(tiles[k], buffer(k));
-                                                         return k;
-                                                       }) &
-            tbb::make_filter<std::size_t, void>(tbb::filter_mode::serial_in_order,
-                                                [&](std::size_t k) { AppendTile(tiles[k], buffer(k), &out); }));
+        live, tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order, take) &
+                  tbb::make_filter<std::size_t, std::size_t>(tbb::filter_mode::parallel, cast) &
+                  tbb::make_filter<std::size_t, void>(tbb::filter_mode::serial_in_order, append));
   });
   return out;
 }
