@@ -1,8 +1,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "base/input_error.h"
 #include "cui_test_util.h"
@@ -56,6 +58,40 @@ TEST(ScannerBackgroundTest, LearnsTheWallAndKeepsOnlyWhatIsInFrontOfIt) {
   // 6 cm feet at 2 m, beams 0.25 degrees (8.7 mm) apart: about 12 beams each.
   EXPECT_GT(moving.size(), 16u);
   EXPECT_LT(moving.size(), 32u);
+}
+
+// The mean of a foot's returns lies pi r / 4 in front of its axis (beams
+// spread evenly across it); leg_depth_offset_m moves each return that far
+// along its beam, which puts the mean on the axis.
+TEST(ScannerBackgroundTest, LegDepthOffsetMovesTheReturnsOntoTheLegsAxis) {
+  const auto foot_means = [](double offset_m) {
+    CuiLaserConfig config;
+    config.leg_depth_offset_m = offset_m;
+    ScannerBackground bg(config);
+    const Scanner scanner;
+    Scene scene = WallScene();
+    for (int n = 0; n <= 60; ++n) bg.Subtract(CastScan(scene, scanner, n));
+    scene.walkers.push_back(
+        {.start_W = {0.0, 2.0}, .velocity_W = {0.0, 1e-9}, .step_s = 0.35, .half_width_m = 0.1});
+    const Walker& w = scene.walkers[0];
+    std::array<Eigen::Vector2d, 2> sum{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+    std::array<int, 2> count{0, 0};
+    for (const Eigen::Vector2d& p : bg.Subtract(CastScan(scene, scanner, 61))) {
+      const int f = (p - w.Foot(0, 2.0)).norm() < (p - w.Foot(1, 2.0)).norm() ? 0 : 1;
+      sum[f] += p;
+      ++count[f];
+    }
+    return std::array<Eigen::Vector2d, 2>{sum[0] / count[0] - w.Foot(0, 2.0),
+                                          sum[1] / count[1] - w.Foot(1, 2.0)};
+  };
+  const double r_m = Scene{}.foot_radius_m;
+  for (const Eigen::Vector2d& off : foot_means(0.0)) {
+    EXPECT_NEAR(off.norm(), std::numbers::pi * r_m / 4, 0.005);  // towards the scanner
+    EXPECT_LT(off.y(), 0.0);
+  }
+  for (const Eigen::Vector2d& off : foot_means(std::numbers::pi * r_m / 4)) {
+    EXPECT_LT(off.norm(), 0.005);
+  }
 }
 
 TEST(ScannerBackgroundTest, IgnoresPeopleCrossingDuringLearningAndNearTheWall) {

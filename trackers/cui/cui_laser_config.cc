@@ -6,6 +6,7 @@ void CuiLaserConfig::Serialize(Archive& a) {
   a.Visit("background_learning_s", &background_learning_s, Positive());
   a.Visit("background_margin_m", &background_margin_m, Positive());
   a.Visit("max_range_m", &max_range_m, Positive());
+  a.Visit("leg_depth_offset_m", &leg_depth_offset_m, NonNegative());
   a.Visit("frame_rate_hz", &frame_rate_hz, AboveUpTo(0, 1000));
   a.Visit("foot_radius_m", &foot_radius_m, Positive());
   a.Visit("min_points_per_foot", &min_points_per_foot, AtLeast(1));
@@ -23,7 +24,8 @@ void CuiLaserConfig::Serialize(Archive& a) {
   a.Visit("max_coast_s", &max_coast_s, Positive());
   a.Require(seed_max_speed_mps > seed_min_speed_mps,
             "seed_max_speed_mps must exceed seed_min_speed_mps",
-            {{"seed_max_speed_mps", seed_max_speed_mps}, {"seed_min_speed_mps", seed_min_speed_mps}});
+            {{"seed_max_speed_mps", seed_max_speed_mps},
+             {"seed_min_speed_mps", seed_min_speed_mps}});
 }
 
 }  // namespace footfall

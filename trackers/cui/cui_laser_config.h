@@ -29,6 +29,12 @@ struct CuiLaserConfig {
   /// 30 m; beyond it the LD-A's 0.25 degree beams lie more than 13 cm apart and
   /// a foot gives at most one point. @pre > 0
   double max_range_m{30.0};
+  /// Each moving point moves this far along its beam, away from its scanner,
+  /// before clustering: a scanner sees the near side of a leg, and the mean of
+  /// beams spread evenly across a leg of radius r lies pi r / 4 in front of its
+  /// axis (4.7 cm for r = 6 cm). The paper takes the cluster centres as they
+  /// are (0). @pre >= 0
+  double leg_depth_offset_m{0.0};
 
   // --- Integration of all scanners into frames -----------------------------------
   /// The server's iteration rate: frame k gathers the moving points of every
