@@ -597,9 +597,9 @@ void Archive::Require(bool condition, const std::string& message,
                       std::initializer_list<std::pair<std::string_view, double>> values) {
   if (condition || !impl_->reading) return;
   FOOTFALL_CHECK(values.size() > 0);
-  std::string got = "; got";
+  std::string got;
   for (const auto& [key, value] : values) {
-    got += (got.size() > 5 ? ", " : " ") + std::string(key) + " " + ShortestText(value);
+    got += (got.empty() ? "; got " : ", ") + std::string(key) + " " + ShortestText(value);
   }
   FailAt(values.begin()->first, message + got);
 }

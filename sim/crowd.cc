@@ -154,7 +154,7 @@ void CheckNetworkNames(const CrowdConfig& config, const NetworkIndex& net) {
 
 // Where the demand of `source` (PersonTrip::source) was read, for messages: a
 // person's route (edges, or from), a flow's origin.
-std::string SourceKey(const CrowdConfig& config, int source) {
+std::string SourcePlace(const CrowdConfig& config, int source) {
   if (source >= 0) {
     return config.pedestrian_flows[static_cast<std::size_t>(source)].places.Of(
         "from", "crowd.pedestrian_flows." + std::to_string(source) + ".from");
@@ -174,7 +174,7 @@ void CheckRoutes(const CrowdConfig& config, const Demand& demand) {
   const auto check_walk = [&](int source, const std::string& from, const std::string& to) {
     if (walkable.contains({from, to})) return;
     if (libsumo::Simulation::findIntermodalRoute(from, to).empty()) {
-      throw InputError(SourceKey(config, source) + ": there is no walking route from edge '" +
+      throw InputError(SourcePlace(config, source) + ": there is no walking route from edge '" +
                        from + "' to edge '" + to + "'" + in_net);
     }
     walkable.insert({from, to});

@@ -133,8 +133,8 @@ struct LaserSimulator::TileScratch {
 };
 
 // Casts and measures the tile's firings, all of one sensor, into `returns`
-// (one per firing, in order): in packets (CastPackets), a divergent beam as its own packet of
-// sub-rays.
+// (one per firing, in order): in packets (CastPackets), a divergent beam as
+// its own packet of sub-rays.
 void LaserSimulator::CastFirings(const Tile& tile, LaserReturn* returns) const {
   thread_local TileScratch t;
   const auto n = tile.count;
@@ -388,7 +388,7 @@ LaserOutput LaserSimulator::Simulate(const World& world, double t_begin_s, doubl
   started_ = true;
   next_begin_s_ = t_end_s;
 
-  // Every firing of every sensor in the interval, then one parallel cast.
+  // Every firing of every sensor in the interval, then the tiles' pipeline.
   // Scratch kept across calls: fresh buffers of this size cost page faults.
   std::vector<Tile>& tiles = scratch_tiles_;
   LaserOutput out;
