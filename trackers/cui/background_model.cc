@@ -31,14 +31,15 @@ std::vector<Eigen::Vector2d> ScannerBackground::Subtract(const LaserScan& scan) 
   }
   // Behind the leg's near side, towards its axis (CuiLaserConfig).
   const double offset_m = config_.leg_depth_offset_m;
+  const Eigen::Vector2d scanner_W = scan.X_WS.translation().head<2>();
   for (std::size_t j = 0; j < num_beams_; ++j) {
     const LaserReturn& r = scan.returns[j];
     if (!r.has_return || r.range_m > config_.max_range_m) continue;
     if (r.range_m < background_range_m_[j] - config_.background_margin_m) {
-      const Eigen::Vector2d p_W = r.p_W.head<2>();
-      const Eigen::Vector2d beam_W = p_W - scan.X_WS.translation().head<2>();
-      const double length_m = beam_W.norm();
-      moving.push_back(length_m > 0 ? Eigen::Vector2d(p_W + offset_m / length_m * beam_W) : p_W);
+      Eigen::Vector2d p_W = r.p_W.head<2>();
+      const Eigen::Vector2d beam_W = p_W - scanner_W;
+      if (offset_m > 0 && beam_W.norm() > 0) p_W += offset_m * beam_W.normalized();
+      moving.push_back(p_W);
     }
   }
   return moving;
