@@ -1,6 +1,5 @@
 #include "app/track_command.h"
 
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -10,10 +9,10 @@
 #include <sstream>
 
 #include "app/output_dir.h"
+#include "app/pose_option.h"
 #include "app/track_command_cui.h"
 #include "base/archive.h"
 #include "base/input_error.h"
-#include "base/pose_config.h"
 #include "metrics/point_labels.h"
 #include "sensors/io/velodyne_calibration_io.h"
 #include "sensors/io/velodyne_pcap.h"
@@ -23,35 +22,6 @@
 
 namespace footfall {
 namespace {
-
-// "x,y,z" or "x,y,z,yaw_deg".
-Eigen::Isometry3d ParsePose(const std::string& text) {
-  if (text.empty()) return Eigen::Isometry3d::Identity();
-  std::vector<double> v;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string field = text.substr(start, comma - start);
-    double value = 0.0;
-    const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
-    if (field.empty() || ec != std::errc() || ptr != field.data() + field.size() ||
-        !std::isfinite(value)) {
-      throw InputError("--pose: '" + field + "' in '" + text +
-                       "' is not a number; expected X,Y,Z[,YAW_DEG] in metres and degrees");
-    }
-    v.push_back(value);
-    start = comma + 1;
-  }
-  if (v.size() != 3 && v.size() != 4) {
-    throw InputError("--pose: '" + text + "' has " + std::to_string(v.size()) +
-                     " values; expected X,Y,Z[,YAW_DEG]");
-  }
-  PoseConfig pose{.position_m = {v[0], v[1], v[2]}, .yaw_deg = v.size() == 4 ? v[3] : 0.0};
-  if (std::abs(pose.yaw_deg) > 360) {
-    throw InputError("--pose: yaw " + std::to_string(pose.yaw_deg) + " is out of range; expected in [-360, 360]");
-  }
-  return pose.ToIsometry();
-}
 
 void Write(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file);
@@ -97,7 +67,7 @@ int RunTrackSdat(const TrackSdatOptions& o) {
   std::optional<double> origin_s;
   double first_s = 0.0, duration_s = 0.0, wall_s = 0.0;
   ReadVelodynePcap(o.pcap, calibration,
-                   {.labels_file = o.labels, .sensor_id = 0, .X_WS = ParsePose(o.pose)},
+                   {.labels_file = o.labels, .sensor_id = 0, .X_WS = ParsePoseOption("--pose", o.pose)},
                    [&](LaserSweep&& s) {
                      // The tracks format counts frames from t = 0: shift Unix
                      // time to the capture's first whole second (an offset

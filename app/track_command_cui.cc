@@ -4,10 +4,15 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <numbers>
+#include <set>
+#include <sstream>
 #include <string>
 
 #include "app/output_dir.h"
+#include "app/pose_option.h"
 #include "base/archive.h"
 #include "base/input_error.h"
 #include "sensors/io/ros_laser_bag.h"
@@ -37,6 +42,35 @@ class TimeSpent {
   double s_{0.0};
 };
 
+// "--scanner-pose NAME=X,Y,Z[,YAW_DEG]": that scanner's scans as if recorded
+// with that pose, their world points placed by it from the sensor frame.
+void SetScannerPose(const std::string& option, std::vector<LaserScan>* scans) {
+  const std::size_t equals = option.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    throw InputError("--scanner-pose: '" + option + "'; expected NAME=X,Y,Z[,YAW_DEG]");
+  }
+  const std::string name = option.substr(0, equals);
+  const Eigen::Isometry3d X_WS =
+      ParsePoseOption("--scanner-pose " + name, option.substr(equals + 1));
+  std::set<std::string> names;
+  bool found = false;
+  for (LaserScan& scan : *scans) {
+    names.insert(scan.sensor_name);
+    if (scan.sensor_name != name) continue;
+    found = true;
+    scan.X_WS = X_WS;
+    for (LaserReturn& r : scan.returns) {
+      if (r.has_return) r.p_W = X_WS * r.p_S;
+    }
+  }
+  if (!found) {
+    std::string known;
+    for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("--scanner-pose: no scanner '" + name + "' in the input; its scanners: " +
+                     known);
+  }
+}
+
 std::vector<LaserScan> LoadScans(const TrackCuiOptions& o) {
   if (o.bag.empty() == o.scan_logs.empty()) {
     throw InputError(
@@ -54,6 +88,7 @@ std::vector<LaserScan> LoadScans(const TrackCuiOptions& o) {
     }
   }
   if (scans.empty()) throw InputError("track cui: the input holds no scans");
+  for (const std::string& option : o.scanner_poses) SetScannerPose(option, &scans);
   // Several scanners interleaved by the end of each scan, as the tracker wants.
   std::stable_sort(scans.begin(), scans.end(),
                    [](const LaserScan& a, const LaserScan& b) { return a.t_end_s < b.t_end_s; });
@@ -87,6 +122,36 @@ struct TrackCuiConfig {
     if (with_video) fusion.Serialize(a);
   }
 };
+
+// cui_run.yaml's list of the scanners placed by their backgrounds (none unless
+// register_scanners): each one's pose as given and as found, x, y in metres and
+// yaw in degrees, and how well its background matched.
+std::string PlacedScannersYaml(const std::vector<ScannerPlacement::Placed>& placed) {
+  if (placed.empty()) return "";
+  const auto pose = [](const Eigen::Isometry2d& X) {
+    const double yaw_deg =
+        std::atan2(X.linear()(1, 0), X.linear()(0, 0)) * 180.0 / std::numbers::pi;
+    std::ostringstream s;
+    s << std::setprecision(10) << "[" << X.translation().x() << ", " << X.translation().y()
+      << ", " << yaw_deg << "]";
+    return s.str();
+  };
+  std::ostringstream yaml;
+  yaml << "placed_scanners:  # x_m, y_m, yaw_deg\n";
+  for (const ScannerPlacement::Placed& p : placed) {
+    yaml << "  - {sensor: " << p.name << ", id: " << p.sensor_id
+         << ", given: " << pose(p.given_X_WS) << ", found: " << pose(p.X_WS);
+    if (p.reference) {
+      yaml << ", reference: true}\n";
+      continue;
+    }
+    const ScanRegistration& r = p.registration;
+    yaml << ", matched_fraction: " << r.matched_fraction << ", rms_m: " << r.rms_m
+         << ", weakest_constraint: " << r.weakest_constraint << ", iterations: " << r.iterations
+         << "}\n";
+  }
+  return yaml.str();
+}
 
 // Laser scans and video frames to the fusion in time order, as they would
 // arrive live: a scan when it ends, a frame at its time.
@@ -122,7 +187,8 @@ std::vector<Track> RunFusion(const TrackCuiOptions& o, const TrackCuiConfig& con
     tracks = tracker.Finish();
   });
   *diagnostics = "relinks: " + std::to_string(tracker.relinks()) +
-                 "\nconflicts: " + std::to_string(tracker.conflicts()) + "\n";
+                 "\nconflicts: " + std::to_string(tracker.conflicts()) + "\n" +
+                 PlacedScannersYaml(tracker.placed_scanners());
   return tracks;
 }
 
@@ -161,6 +227,7 @@ int RunTrackCui(const TrackCuiOptions& o) {
       CuiLaserTracker tracker(config.laser);
       for (const LaserScan& s : scans) tracker.AddScan(s);
       tracks = tracker.Finish();
+      diagnostics = PlacedScannersYaml(tracker.placed_scanners());
     });
   }
   const double duration_s = scans.back().t_end_s - scans.front().t_start_s;
@@ -208,6 +275,9 @@ void AddTrackCuiCommand(CLI::App& track) {
   cmd->add_option("--bag", options->bag, "ROS 1 bag with sensor_msgs/LaserScan messages");
   cmd->add_option("--topic", options->topic, "LaserScan topic (default: the bag's only one)");
   cmd->add_option("--scan-log", options->scan_logs, "footfall LD-A scan log(s), one per scanner");
+  cmd->add_option("--scanner-pose", options->scanner_poses,
+                  "NAME=X,Y,Z[,YAW_DEG]: scanner NAME's pose instead of the recorded one "
+                  "(its points placed by it; register_scanners=true refines it)");
   cmd->add_option("--video", options->video,
                   "Recorded video of a calibrated camera: runs the laser + vision fusion");
   cmd->add_option("--camera-calibration", options->camera_calibration,

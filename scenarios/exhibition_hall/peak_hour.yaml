@@ -41,9 +41,13 @@ crowd:
     - {from: north, to: south_aisle, rate_per_min: 24}
 scene:
   walls:
-    # The hall's walls; their inner faces are x = 0 and y = 0.
-    - {name: west_wall, from_m: [-0.1, -0.2], to_m: [-0.1, 30], height_m: 6}
-    - {name: south_wall, from_m: [-0.2, -0.1], to_m: [30, -0.1], height_m: 6}
+    # The hall's walls; their inner faces are x = 0 and y = 0, and x = 30 and
+    # y = 30 beyond the floor, where both scanners see them (what places the
+    # scanners by their backgrounds, the tracker's register_scanners).
+    - {name: west_wall, from_m: [-0.1, -0.2], to_m: [-0.1, 30.2], height_m: 6}
+    - {name: south_wall, from_m: [-0.2, -0.1], to_m: [30.2, -0.1], height_m: 6}
+    - {name: east_wall, from_m: [30.1, -0.2], to_m: [30.1, 30.2], height_m: 6}
+    - {name: north_wall, from_m: [-0.2, 30.1], to_m: [30.2, 30.1], height_m: 6}
     # Side panels of the booths, 2.5 m high.
     - {name: w1_side_s, from_m: [0, 6.5], to_m: [2.5, 6.5], height_m: 2.5, thickness_m: 0.05}
     - {name: w1_side_n, from_m: [0, 11.5], to_m: [2.5, 11.5], height_m: 2.5, thickness_m: 0.05}

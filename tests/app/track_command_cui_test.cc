@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "app/run.h"
 #include "app/scenario.h"
 #include "base/input_error.h"
@@ -36,6 +38,22 @@ std::string Slurp(const std::filesystem::path& file) {
   return s.str();
 }
 
+// One LD-A scan log per scanner in `dir`, as `footfall run` writes them, of
+// `duration_s` of the scene; their paths.
+std::vector<std::string> WriteScanLogs(const testing::Scene& scene,
+                                       const std::vector<testing::Scanner>& scanners,
+                                       double duration_s, const std::filesystem::path& dir) {
+  std::vector<std::string> files;
+  for (const testing::Scanner& s : scanners) {
+    const std::filesystem::path file = dir / ("lda" + std::to_string(s.id) + ".csv");
+    ScanLogWriter log(file);
+    for (const LaserScan& scan : testing::CastAll(scene, {s}, duration_s)) log.Write(scan);
+    log.Commit();
+    files.push_back(file.string());
+  }
+  return files;
+}
+
 // Two LD-A scan logs (one per scanner, as `footfall run` writes them) of one
 // person walking east past a wall; the command finds the one track.
 TEST(TrackCuiCommandTest, TracksFromScanLogsOfTwoScanners) {
@@ -47,13 +65,7 @@ TEST(TrackCuiCommandTest, TracksFromScanLogsOfTwoScanners) {
                                       {.id = 1, .p_W = {0.5, 6}, .yaw_deg = -90, .phase_s = 0.01}};
   const std::filesystem::path dir = TempDir("logs");
   TrackCuiOptions o;
-  for (const Scanner& s : scanners) {
-    const std::filesystem::path file = dir / ("lda" + std::to_string(s.id) + ".csv");
-    ScanLogWriter log(file);
-    for (const LaserScan& scan : testing::CastAll(scene, {s}, 4.0)) log.Write(scan);
-    log.Commit();
-    o.scan_logs.push_back(file.string());
-  }
+  o.scan_logs = WriteScanLogs(scene, scanners, 4.0, dir);
   o.out = (dir / "out").string();
   EXPECT_EQ(RunTrackCui(o), 1);
   EXPECT_THAT(Slurp(dir / "out" / "tracks.csv"),
@@ -63,6 +75,47 @@ TEST(TrackCuiCommandTest, TracksFromScanLogsOfTwoScanners) {
   o.overrides = {"frame_rate_hz=15"};
   EXPECT_EQ(RunTrackCui(o), 1);
   EXPECT_THAT(Slurp(dir / "out" / "cui.yaml"), HasSubstr("frame_rate_hz: 15\n"));
+  std::filesystem::remove_all(dir);
+}
+
+// Scan logs of two scanners in a room, the second's pose then given 30 cm and
+// 2 degrees off (--scanner-pose): register_scanners finds it again by the
+// backgrounds, and cui_run.yaml says where.
+TEST(TrackCuiCommandTest, ScannerPoseReplacesARecordedPoseAndRegistrationRefinesIt) {
+  using testing::Scanner;
+  testing::Scene scene;
+  scene.walkers.push_back({.start_W = {-4.0, 2.0}, .velocity_W = {1.3, 0.0}});
+  testing::AddBox(&scene, -8, -3, 8, 9);  // the room and two desks
+  testing::AddBox(&scene, -6, 4.5, -5, 5.5);
+  testing::AddBox(&scene, 3, 7, 5, 7.8);
+  const std::vector<Scanner> scanners{{.id = 0, .p_W = {0, -1}, .yaw_deg = 90},
+                                      {.id = 1, .p_W = {0.5, 6}, .yaw_deg = -90, .phase_s = 0.01}};
+  const std::filesystem::path dir = TempDir("placed");
+  TrackCuiOptions o;
+  o.scan_logs = WriteScanLogs(scene, scanners, 3.0, dir);
+  o.out = (dir / "out").string();
+  o.scanner_poses = {"s1=0.8,6.1,0.16,-88"};
+  o.overrides = {"register_scanners=true"};
+  EXPECT_EQ(RunTrackCui(o), 1);
+  const std::string run = Slurp(dir / "out" / "cui_run.yaml");
+  EXPECT_THAT(run, HasSubstr("  - {sensor: s0, id: 0, given: [0, -1, 90], found: [0, -1, 90], "
+                             "reference: true}\n"));
+  EXPECT_THAT(run, HasSubstr("  - {sensor: s1, id: 1, given: [0.8, 6.1, -88], found: ["));
+  const YAML::Node placed = YAML::Load(run)["placed_scanners"][1];
+  EXPECT_NEAR(placed["found"][0].as<double>(), 0.5, 0.005);
+  EXPECT_NEAR(placed["found"][1].as<double>(), 6.0, 0.005);
+  EXPECT_NEAR(placed["found"][2].as<double>(), -90.0, 0.05);
+
+  o.scanner_poses = {"west=1,2,3"};
+  EXPECT_THAT([&] { RunTrackCui(o); },
+              ThrowsMessage<InputError>(HasSubstr(
+                  "--scanner-pose: no scanner 'west' in the input; its scanners: s0, s1")));
+  o.scanner_poses = {"s1=1,2,x"};
+  EXPECT_THAT([&] { RunTrackCui(o); },
+              ThrowsMessage<InputError>(HasSubstr("--scanner-pose s1: 'x' in '1,2,x'")));
+  o.scanner_poses = {"1,2,3"};
+  EXPECT_THAT([&] { RunTrackCui(o); },
+              ThrowsMessage<InputError>(HasSubstr("expected NAME=X,Y,Z[,YAW_DEG]")));
   std::filesystem::remove_all(dir);
 }
 

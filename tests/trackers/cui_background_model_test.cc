@@ -43,6 +43,15 @@ TEST(ScannerBackgroundTest, LearnsTheWallAndKeepsOnlyWhatIsInFrontOfIt) {
   EXPECT_NEAR(bg.background_range_m()[540], 5.0, 0.01);
   // Beams to the south see nothing: no background.
   EXPECT_TRUE(std::isinf(bg.background_range_m()[0]));
+  // The background's points, in the sensor frame (+x_S north): on the wall,
+  // x_S = 5, |y_S| <= 5; the wall spans 45 degrees on each side of north, 360
+  // beams of 0.25 degrees.
+  const std::vector<Eigen::Vector2d> wall_S = bg.BackgroundPoints_S();
+  EXPECT_NEAR(static_cast<double>(wall_S.size()), 360.0, 1.0);
+  for (const Eigen::Vector2d& p : wall_S) {
+    EXPECT_NEAR(p.x(), 5.0, 1e-9);
+    EXPECT_LE(std::abs(p.y()), 5.0);
+  }
 
   // A standing person's feet 2 m north: exactly their returns, on the feet.
   // (Walking north at a crawl: the feet stand side by side, 20 cm apart in x.)

@@ -1,9 +1,14 @@
 #include "trackers/cui/cui_laser_tracker.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <random>
+
+#include "base/input_error.h"
 
 #include "cui_test_util.h"
 
@@ -116,6 +121,112 @@ TEST(CuiLaserTrackerTest, GathersOneFrameEveryPeriodAndSkipsLongGaps) {
   tracker.AddScan(late);
   // Frame 31, then only as many empty frames as can still change anything.
   EXPECT_LT(tracker.frames_processed(), 30 + 1 + 4 + 16 + 2);
+}
+
+// The crossing inside a room with two desks, whose walls the two scanners
+// both see, so that their backgrounds can place them (register_scanners).
+Crossing InARoom() {
+  Crossing c;
+  c.scene.walls.clear();
+  testing::AddBox(&c.scene, -8.0, -3.0, 8.0, 9.0);
+  testing::AddBox(&c.scene, -6.0, 4.5, -5.0, 5.5);
+  testing::AddBox(&c.scene, 3.0, 7.0, 5.0, 7.8);
+  return c;
+}
+
+// Scanner `id`'s scans as if its pose had been measured `error` off (world
+// from world): the points where that pose puts the sensor-frame returns.
+void Misplace(std::vector<LaserScan>* scans, int id, const Eigen::Isometry3d& error) {
+  for (LaserScan& scan : *scans) {
+    if (scan.sensor_id != id) continue;
+    scan.X_WS = error * scan.X_WS;
+    for (LaserReturn& r : scan.returns) r.p_W = scan.X_WS * r.p_S;
+  }
+}
+
+// The largest distance from a walker to its nearest track over 2.5-5.9 s.
+double WorstTrackError(const Scene& scene, const std::vector<Track>& tracks) {
+  double worst = 0.0;
+  for (int k = 25; k <= 59; ++k) {
+    for (const Walker& w : scene.walkers) {
+      double best = 1e9;
+      for (const Track& tr : tracks) {
+        if (auto p = At(tr, k / 10.0)) best = std::min(best, (*p - w.Body(k / 10.0)).norm());
+      }
+      worst = std::max(worst, best);
+    }
+  }
+  return worst;
+}
+
+TEST(CuiLaserTrackerTest, RegisterScannersPlacesAMismeasuredScannerByTheBackgrounds) {
+  const Crossing c = InARoom();
+  std::mt19937 rng(7);
+  std::vector<LaserScan> scans = CastAll(c.scene, c.scanners, 6.0, &rng);
+  // 30 cm and 3 degrees off about the scanner's own position.
+  const Eigen::Vector3d at(c.scanners[1].p_W.x(), c.scanners[1].p_W.y(), 0.0);
+  const Eigen::Isometry3d error = Eigen::Translation3d(0.3, 0.1, 0.0) * Eigen::Translation3d(at) *
+                                  Eigen::AngleAxisd(3.0 * std::numbers::pi / 180.0,
+                                                    Eigen::Vector3d::UnitZ()) *
+                                  Eigen::Translation3d(-at);
+  Misplace(&scans, 1, error);
+
+  CuiLaserTracker as_given{CuiLaserConfig{}};
+  for (const LaserScan& scan : scans) as_given.AddScan(scan);
+  EXPECT_TRUE(as_given.placed_scanners().empty());
+  // One scanner's feet 30 cm beside the other's: no track keeps within 10 cm.
+  EXPECT_GT(WorstTrackError(c.scene, as_given.Finish()), 0.1);
+
+  CuiLaserConfig config;
+  config.register_scanners = true;
+  CuiLaserTracker placed(config);
+  for (const LaserScan& scan : scans) placed.AddScan(scan);
+  const std::vector<ScannerPlacement::Placed>& p = placed.placed_scanners();
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_TRUE(p[0].reference);
+  EXPECT_EQ(p[0].sensor_id, 0);
+  EXPECT_FALSE(p[1].reference);
+  EXPECT_LT((p[1].X_WS.translation() - c.scanners[1].p_W).norm(), 0.005);
+  const double yaw_deg =
+      std::atan2(p[1].X_WS.linear()(1, 0), p[1].X_WS.linear()(0, 0)) * 180.0 / std::numbers::pi;
+  EXPECT_NEAR(yaw_deg, c.scanners[1].yaw_deg, 0.05);
+  EXPECT_GT((p[1].given_X_WS.translation() - c.scanners[1].p_W).norm(), 0.3);
+  EXPECT_LT(WorstTrackError(c.scene, placed.Finish()), 0.1);
+}
+
+TEST(CuiLaserTrackerTest, RegisterScannersRejectsAMovingScannerAndTooLittleOverlap) {
+  const Crossing c = InARoom();
+  CuiLaserConfig config;
+  config.register_scanners = true;
+  std::vector<LaserScan> scans = CastAll(c.scene, c.scanners, 3.0);
+  scans[40].X_WS.translation().x() += 0.01;
+  CuiLaserTracker moving(config);
+  try {
+    for (const LaserScan& scan : scans) moving.AddScan(scan);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("scanner 's" +
+                                               std::to_string(scans[40].sensor_id) +
+                                               "' (id " + std::to_string(scans[40].sensor_id) +
+                                               "), scan " + std::to_string(scans[40].index)));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("stand still"));
+  }
+
+  // The second scanner's pose 20 m off, far beyond the search: its room lies
+  // where the first scanner's has no walls.
+  scans = CastAll(c.scene, c.scanners, 3.0);
+  Misplace(&scans, 1, Eigen::Isometry3d(Eigen::Translation3d(20.0, 20.0, 0.0)));
+  CuiLaserTracker far(config);
+  try {
+    for (const LaserScan& scan : scans) far.AddScan(scan);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("register_scanners: scanner 's1' (id 1), given "
+                                               "at (20.50, 26.00) m, yaw -90.0 deg, best match"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("its background matches the other scanners' on "
+                                               "0.0 % of its points; expected at least "
+                                               "registration_min_overlap 5.0 %"));
+  }
 }
 
 }  // namespace

@@ -74,6 +74,14 @@ struct Scene {
   double noise_sigma_m{0.0};
 };
 
+/// The four sides of the axis-aligned box [x0, x1] x [y0, y1] as walls.
+inline void AddBox(Scene* scene, double x0, double y0, double x1, double y1) {
+  scene->walls.push_back({{x0, y0}, {x1, y0}});
+  scene->walls.push_back({{x1, y0}, {x1, y1}});
+  scene->walls.push_back({{x1, y1}, {x0, y1}});
+  scene->walls.push_back({{x0, y1}, {x0, y0}});
+}
+
 inline std::optional<double> RaySegment(const Eigen::Vector2d& o, const Eigen::Vector2d& d,
                                         const Wall& w) {
   return RaySegment(o, d, w.from_W, w.to_W);

@@ -22,8 +22,8 @@ namespace footfall {
 /// After that the model is fixed, and a return is moving when it lies more than
 /// `background_margin_m` in front of its beam's background range.
 ///
-/// Memory: the learning scans' ranges (beams x learning scans floats) until the
-/// background is fixed, then one range per beam.
+/// Memory: the learning scans' ranges and points (beams x learning scans x 3
+/// floats) until the background is fixed, then one range and point per beam.
 class ScannerBackground {
  public:
   explicit ScannerBackground(const CuiLaserConfig& config);
@@ -38,6 +38,12 @@ class ScannerBackground {
   bool learned() const { return learned_; }
   /// Background range per beam (infinity: none); empty until learned().
   const std::vector<double>& background_range_m() const { return background_range_m_; }
+  /// The background as points in the sensor frame on its scanning plane (x,
+  /// y of each beam's median return), in beam order, for every beam with a
+  /// background, also beyond max_range_m (far walls pin a scanner's yaw down
+  /// best): what the scanners are placed by (RegisterScan). Empty until
+  /// learned().
+  std::vector<Eigen::Vector2d> BackgroundPoints_S() const;
 
  private:
   void Learn(const LaserScan& scan);
@@ -49,7 +55,9 @@ class ScannerBackground {
   double learning_end_s_{0.0};
   std::size_t num_beams_{0};
   std::vector<float> learning_ranges_m_;  ///< scan-major, beams per scan
+  std::vector<Eigen::Vector2f> learning_points_S_;  ///< as learning_ranges_m_
   std::vector<double> background_range_m_;
+  std::vector<Eigen::Vector2d> background_point_S_;  ///< by beam, where the range is finite
 };
 
 }  // namespace footfall

@@ -107,6 +107,11 @@ class CuiFusionTracker {
   int relinks() const { return relinks_; }
   /// Laser trajectories unlinked for a conflict with vision so far.
   int conflicts() const { return conflicts_; }
+  /// The laser subsystem's scanners placed by their backgrounds
+  /// (CuiLaserConfig::register_scanners).
+  const std::vector<ScannerPlacement::Placed>& placed_scanners() const {
+    return laser_.placed_scanners();
+  }
 
  private:
   struct Object {

@@ -7,6 +7,12 @@ void CuiLaserConfig::Serialize(Archive& a) {
   a.Visit("background_margin_m", &background_margin_m, Positive());
   a.Visit("max_range_m", &max_range_m, Positive());
   a.Visit("leg_depth_offset_m", &leg_depth_offset_m, NonNegative());
+  a.Visit("register_scanners", &register_scanners);
+  a.Visit("registration_search_offset_m", &registration_search_offset_m, NonNegative());
+  a.Visit("registration_search_yaw_deg", &registration_search_yaw_deg, Between(0, 45));
+  a.Visit("registration_max_distance_m", &registration_max_distance_m, Positive());
+  a.Visit("registration_final_distance_m", &registration_final_distance_m, Positive());
+  a.Visit("registration_min_overlap", &registration_min_overlap, AboveUpTo(0, 1));
   a.Visit("frame_rate_hz", &frame_rate_hz, AboveUpTo(0, 1000));
   a.Visit("foot_radius_m", &foot_radius_m, Positive());
   a.Visit("min_points_per_foot", &min_points_per_foot, AtLeast(1));
@@ -22,6 +28,10 @@ void CuiLaserConfig::Serialize(Archive& a) {
   a.Visit("kf_initial_velocity_sigma_mps", &kf_initial_velocity_sigma_mps, Positive());
   a.Visit("foot_gate_m", &foot_gate_m, Positive());
   a.Visit("max_coast_s", &max_coast_s, Positive());
+  a.Require(registration_max_distance_m > registration_final_distance_m,
+            "registration_max_distance_m must exceed registration_final_distance_m",
+            {{"registration_max_distance_m", registration_max_distance_m},
+             {"registration_final_distance_m", registration_final_distance_m}});
   a.Require(seed_max_speed_mps > seed_min_speed_mps,
             "seed_max_speed_mps must exceed seed_min_speed_mps",
             {{"seed_max_speed_mps", seed_max_speed_mps},

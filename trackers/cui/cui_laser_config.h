@@ -36,6 +36,36 @@ struct CuiLaserConfig {
   /// are (0). @pre >= 0
   double leg_depth_offset_m{0.0};
 
+  // --- Placing the scanners by their backgrounds ----------------------------------
+  /// Paper: "Relative transformations between the local coordinate system of
+  /// neighboring laser scanners are calculated by pair-wisely matching their
+  /// background models". When set, the first scanner in the data keeps its
+  /// pose and every other scanner's pose, from its scans' X_WS as a starting
+  /// guess, is refined once its background is learned by matching that
+  /// background against those of the scanners already placed
+  /// (ScannerPlacement, scan_registration.h); its moving points then take the
+  /// refined pose. Off by default: a simulation's poses are exact. Needs
+  /// scanners that stand still.
+  bool register_scanners{false};
+  /// How far the given poses may be off: the matching starts from a grid of
+  /// poses within this offset and yaw of each (SearchScanPose), as a pose
+  /// measured on site by tape may be. Chosen: 0.5 m and 5 degrees.
+  /// @pre >= 0
+  double registration_search_offset_m{0.5};
+  double registration_search_yaw_deg{5.0};  ///< @pre in [0, 45]
+  /// The matching's first correspondence distance, halved down to
+  /// registration_final_distance_m. Chosen: 1 m; where the scanners share
+  /// only far walls (exhibition_hall) larger ones let a start slide onto the
+  /// other scanner's look-alike corner. @pre > registration_final_distance_m
+  double registration_max_distance_m{1.0};
+  /// Chosen: 0.1 m, a few times the points' spacing on near walls and the
+  /// backgrounds' range noise. @pre > 0
+  double registration_final_distance_m{0.1};
+  /// A registration is accepted only when at least this share of the scanner's
+  /// background points on lines matches the others' (else an InputError names
+  /// the scanner). Chosen: 0.05; exhibition_hall's two scanners share 10 % of
+  /// what they see (each mostly sees its own side of the booth). @pre in (0, 1]
+  double registration_min_overlap{0.05};
   // --- Integration of all scanners into frames -----------------------------------
   /// The server's iteration rate: frame k gathers the moving points of every
   /// scan that ended in ((k-1)/rate, k/rate]. Chosen: 30 Hz, the LD-A's rate

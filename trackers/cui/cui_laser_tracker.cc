@@ -10,7 +10,7 @@
 namespace footfall {
 
 CuiLaserTracker::CuiLaserTracker(const CuiLaserConfig& config, FrameListener on_frame)
-    : config_(config), on_frame_(std::move(on_frame)), seeds_(config) {}
+    : config_(config), on_frame_(std::move(on_frame)), placement_(config), seeds_(config) {}
 
 void CuiLaserTracker::AddScan(const LaserScan& scan) {
   // Frame k holds the scans that ended in ((k - 1) / rate, k / rate]; the
@@ -35,7 +35,12 @@ void CuiLaserTracker::AddScan(const LaserScan& scan) {
     frame_ = k;
   }
   auto it = backgrounds_.try_emplace(scan.sensor_id, config_).first;
-  const std::vector<Eigen::Vector2d> moving = it->second.Subtract(scan);
+  std::vector<Eigen::Vector2d> moving = it->second.Subtract(scan);
+  if (config_.register_scanners) {
+    const std::optional<Eigen::Isometry2d> correction = placement_.Correction(scan, backgrounds_);
+    if (!correction) return;  // not placed yet
+    for (Eigen::Vector2d& p : moving) p = *correction * p;
+  }
   points_W_.insert(points_W_.end(), moving.begin(), moving.end());
 }
 

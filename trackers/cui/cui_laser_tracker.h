@@ -11,6 +11,7 @@
 #include "sensors/stream/laser_return.h"
 #include "trackers/cui/background_model.h"
 #include "trackers/cui/cui_laser_config.h"
+#include "trackers/cui/scanner_placement.h"
 #include "trackers/cui/seed_finder.h"
 #include "trackers/cui/walking_track.h"
 #include "trackers/tracks.h"
@@ -45,7 +46,8 @@ struct LaserFrame {
 /// Per scan: its scanner's background model (ScannerBackground; one per
 /// sensor_id, learned from the scanner's first background_learning_s) keeps
 /// the moving returns, whose world-frame points p_W (the scan's own pose
-/// X_WS, already applied) go into the current frame.
+/// X_WS, already applied; with register_scanners, corrected to the pose
+/// ScannerPlacement found) go into the current frame.
 /// Per frame (the server's iteration, frame_rate_hz; frame k gathers the scans
 /// that ended in ((k-1)/rate, k/rate] and is processed once a scan ends after
 /// it): the frame's moving points are clustered into foot candidates
@@ -73,12 +75,17 @@ class CuiLaserTracker {
   CuiLaserTracker(const CuiLaserTracker&) = delete;
   CuiLaserTracker& operator=(const CuiLaserTracker&) = delete;
 
-  /// @throws InputError when a scanner's number of beams changes.
+  /// @throws InputError when a scanner's number of beams changes, or (with
+  /// register_scanners) a scanner moves or cannot be placed.
   void AddScan(const LaserScan& scan);
   /// Processes the last frame, ends every trajectory and returns all tracks,
   /// sorted by id (ids 1, 2, ... in order of birth). Call once.
   std::vector<Track> Finish();
 
+  /// The scanners placed by their backgrounds (register_scanners; else none).
+  const std::vector<ScannerPlacement::Placed>& placed_scanners() const {
+    return placement_.placed();
+  }
   /// Frames processed so far (for tests and diagnostics).
   std::int64_t frames_processed() const { return frames_processed_; }
 
@@ -88,6 +95,7 @@ class CuiLaserTracker {
   CuiLaserConfig config_;
   FrameListener on_frame_;
   std::map<int, ScannerBackground> backgrounds_;  ///< by sensor_id
+  ScannerPlacement placement_;
   SeedFinder seeds_;
   MatchingWorkspace matching_;
   std::vector<WalkingTrack> live_;
