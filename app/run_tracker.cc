@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "app/placed_scanners_yaml.h"
 #include "base/atomic_file.h"
 #include "base/random.h"
 #include "render/camera_config.h"
@@ -73,6 +74,14 @@ int RunTracker::Finish(const Scenario& scenario, const std::filesystem::path& di
     AtomicFile tracklets(dir / "tracklets.csv");
     WriteTrackletsCsv(tracklets.stream(), sdat_->tracklets());
     tracklets.Commit();
+  }
+  std::vector<ScannerPlacement::Placed> placed;  // with register_scanners only
+  if (cui_) placed = cui_->placed_scanners();
+  if (fusion_) placed = fusion_->placed_scanners();
+  if (!placed.empty()) {
+    AtomicFile yaml(dir / "placed_scanners.yaml");
+    yaml.stream() << PlacedScannersYaml(placed);
+    yaml.Commit();
   }
   return static_cast<int>(tracks.size());
 }

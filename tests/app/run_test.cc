@@ -7,6 +7,8 @@
 #include <map>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "base/input_error.h"
 #include "sensors/io/scan_log.h"
 #include "tests/temp_dir_test.h"
@@ -137,6 +139,29 @@ TEST_F(RunTest, TrackerAndCameraRunWithTheSensors) {
     if (row.rfind("60,", 0) == 0 && std::stoi(row.substr(row.rfind(',') + 1)) > 100) ++seen;
   }
   EXPECT_EQ(seen, 2);
+}
+
+// The Cui tracker placing exhibition_hall's two scanners by their backgrounds
+// within the run: the west one where the scenario puts it, (1.0, 4.7) m and 30
+// degrees, within the 2.5 cm and 0.05 degrees their shared far walls allow
+// (docs/cui.md); without register_scanners there is no such file.
+TEST_F(RunTest, RegisterScannersWritesThePosesFound) {
+  Scenario s = LoadScenario("scenarios/exhibition_hall/scenario.yaml",
+                            {"duration_s=3", "tracker.register_scanners=true"});
+  RunInto(s, "placed");
+  const YAML::Node placed = YAML::LoadFile((root_ / "placed" / "placed_scanners.yaml").string());
+  ASSERT_EQ(placed["placed_scanners"].size(), 2u);
+  EXPECT_EQ(placed["placed_scanners"][0]["sensor"].as<std::string>(), "south");
+  EXPECT_TRUE(placed["placed_scanners"][0]["reference"].as<bool>());
+  const YAML::Node west = placed["placed_scanners"][1];
+  EXPECT_EQ(west["sensor"].as<std::string>(), "west");
+  EXPECT_NEAR(west["found"][0].as<double>(), 1.0, 0.03);
+  EXPECT_NEAR(west["found"][1].as<double>(), 4.7, 0.03);
+  EXPECT_NEAR(west["found"][2].as<double>(), 30.0, 0.06);
+
+  s = LoadScenario("scenarios/exhibition_hall/scenario.yaml", {"duration_s=3"});
+  RunInto(s, "given");
+  EXPECT_FALSE(fs::exists(root_ / "given" / "placed_scanners.yaml"));
 }
 
 TEST_F(RunTest, ScoresWithoutGroundTruthInTheRegionAreUndefined) {
