@@ -10,8 +10,7 @@ namespace footfall {
 std::string PlacedScannersYaml(const std::vector<ScannerPlacement::Placed>& placed) {
   if (placed.empty()) return "";
   const auto pose = [](const Eigen::Isometry2d& X) {
-    const double yaw_deg =
-        std::atan2(X.linear()(1, 0), X.linear()(0, 0)) * 180.0 / std::numbers::pi;
+    const double yaw_deg = YawRad(X) * 180.0 / std::numbers::pi;
     std::ostringstream s;
     s << std::setprecision(10) << "[" << X.translation().x() << ", " << X.translation().y()
       << ", " << yaw_deg << "]";

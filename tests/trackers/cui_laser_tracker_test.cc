@@ -187,8 +187,7 @@ TEST(CuiLaserTrackerTest, RegisterScannersPlacesAMismeasuredScannerByTheBackgrou
   EXPECT_EQ(p[0].sensor_id, 0);
   EXPECT_FALSE(p[1].reference);
   EXPECT_LT((p[1].X_WS.translation() - c.scanners[1].p_W).norm(), 0.005);
-  const double yaw_deg =
-      std::atan2(p[1].X_WS.linear()(1, 0), p[1].X_WS.linear()(0, 0)) * 180.0 / std::numbers::pi;
+  const double yaw_deg = YawRad(p[1].X_WS) * 180.0 / std::numbers::pi;
   EXPECT_NEAR(yaw_deg, c.scanners[1].yaw_deg, 0.05);
   EXPECT_GT((p[1].given_X_WS.translation() - c.scanners[1].p_W).norm(), 0.3);
   EXPECT_LT(WorstTrackError(c.scene, placed.Finish()), 0.1);

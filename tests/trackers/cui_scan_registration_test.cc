@@ -48,7 +48,7 @@ Eigen::Isometry2d Pose(const Eigen::Vector2d& p, double yaw_deg) {
 }
 
 double YawDeg(const Eigen::Isometry2d& x) {
-  return std::atan2(x.linear()(1, 0), x.linear()(0, 0)) / kDeg;
+  return YawRad(x) / kDeg;
 }
 
 ScanRegistration RegisterWest(const Scene& scene, const Eigen::Isometry2d& initial,

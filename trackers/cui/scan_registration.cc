@@ -45,7 +45,7 @@ Eigen::Vector2d Perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
 bool Settled(const Eigen::Isometry2d& a, const Eigen::Isometry2d& b) {
   const Eigen::Isometry2d d = a.inverse() * b;
   return d.translation().norm() < kConvergedStepM &&
-         std::abs(std::atan2(d.linear()(1, 0), d.linear()(0, 0))) < kConvergedStepRad;
+         std::abs(YawRad(d)) < kConvergedStepRad;
 }
 
 }  // namespace
@@ -201,8 +201,6 @@ ScanRegistration Icp::From(const Eigen::Isometry2d& initial_X_WS) const {
   return result;
 }
 
-double YawRad(const Eigen::Isometry2d& X) { return std::atan2(X.linear()(1, 0), X.linear()(0, 0)); }
-
 // Offsets k * step for |k| <= bound / step.
 std::vector<double> Grid(double bound, double step) {
   const int n = static_cast<int>(std::floor(bound / step + 1e-9));
@@ -212,6 +210,10 @@ std::vector<double> Grid(double bound, double step) {
 }
 
 }  // namespace
+
+double YawRad(const Eigen::Isometry2d& X) {
+  return std::atan2(X.linear()(1, 0), X.linear()(0, 0));
+}
 
 ScanRegistration RegisterScan(const SurfacePoints& reference_W,
                               std::span<const Eigen::Vector2d> scan_S,

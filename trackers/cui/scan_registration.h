@@ -25,8 +25,9 @@ struct SurfacePoints {
 
 struct ScanRegistrationOptions {
   /// The correspondence distance of the first iterations, halved stage by
-  /// stage down to final_distance_m: the initial pose error the matching
-  /// absorbs (an error of a few decimetres and a few degrees).
+  /// stage down to final_distance_m: about the largest displacement of a
+  /// scan point from its surface that one start recovers from (a yaw error
+  /// moves far points most: 1 degree is 0.5 m at 30 m).
   double max_distance_m{1.0};
   double final_distance_m{0.1};
   /// Radius of the normals' line fits (SurfacePoints::AddScan). Chosen: 0.5
@@ -75,14 +76,17 @@ ScanRegistration RegisterScan(const SurfacePoints& reference_W,
                               const Eigen::Isometry2d& initial_X_WS,
                               const ScanRegistrationOptions& options = {});
 
+/// The heading of a pose on the ground plane: radians counter-clockwise from +x.
+double YawRad(const Eigen::Isometry2d& X);
+
 /// Where SearchScanPose starts RegisterScan: on a grid of poses around the
 /// given one, within these bounds.
 struct PoseSearch {
   double max_offset_m{0.5};
   double max_yaw_deg{5.0};
   /// The grid's steps: finer than the matching's basin where the scanners
-  /// share only far walls (exhibition_hall: most starts within 0.3 m and 2
-  /// degrees of the truth converge to it, few from 3 degrees).
+  /// share only far walls (exhibition_hall: of starts 0.3 m off, 7 in 8
+  /// converge to the truth from 2 degrees off, 4 in 8 from 3, none from 4).
   static constexpr double kOffsetStepM = 0.25;
   static constexpr double kYawStepDeg = 1.0;
 };

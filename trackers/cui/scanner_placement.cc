@@ -31,7 +31,7 @@ std::string PoseText(const Eigen::Isometry2d& X) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(2) << "(" << X.translation().x() << ", "
     << X.translation().y() << ") m, yaw " << std::setprecision(1)
-    << std::atan2(X.linear()(1, 0), X.linear()(0, 0)) * 180.0 / std::numbers::pi << " deg";
+    << YawRad(X) * 180.0 / std::numbers::pi << " deg";
   return s.str();
 }
 
@@ -107,8 +107,8 @@ ScannerPlacement::Placed ScannerPlacement::Register(const Scanner& scanner,
     throw InputError(what + "its background matches the other scanners' on " +
                      Percent(r.matched_fraction) + " of its points; expected at least " +
                      "registration_min_overlap " + Percent(config_.registration_min_overlap) +
-                     " (do the scanners see common walls? is its pose within " +
-                     "registration_max_distance_m of the truth?)");
+                     " (do the scanners see common walls? is its pose off by more than " +
+                     "registration_search_offset_m and registration_search_yaw_deg?)");
   }
   if (r.weakest_constraint < kMinConstraint) {
     throw InputError(what + "the surfaces it shares with the other scanners leave its pose free " +
