@@ -74,10 +74,13 @@ std::vector<LaserScan> LoadScans(const TrackCuiOptions& o) {
     throw InputError(
         "track cui: give either --bag FILE or --scan-log FILE..., not both or neither");
   }
-  if (!o.topic.empty() && o.bag.empty()) throw InputError("track cui: --topic needs --bag");
+  if (!o.topics.empty() && o.bag.empty()) throw InputError("track cui: --topic needs --bag");
   std::vector<LaserScan> scans;
   if (!o.bag.empty()) {
-    scans = ReadRosLaserBag(o.bag, {.topic = o.topic});
+    // Several topics: one scanner each, on one clock.
+    scans = o.topics.size() > 1
+                ? ReadRosLaserBagTopics(o.bag, o.topics)
+                : ReadRosLaserBag(o.bag, {.topic = o.topics.empty() ? "" : o.topics.front()});
   } else {
     for (const std::string& file : o.scan_logs) {
       std::vector<LaserScan> log = ReadScanLog(file);
@@ -241,7 +244,8 @@ void AddTrackCuiCommand(CLI::App& track) {
       "calibrated camera's video (--video, --camera-calibration). Writes tracks.csv, cui.yaml\n"
       "and cui_run.yaml (time spent, real-time factor).");
   cmd->add_option("--bag", options->bag, "ROS 1 bag with sensor_msgs/LaserScan messages");
-  cmd->add_option("--topic", options->topic, "LaserScan topic (default: the bag's only one)");
+  cmd->add_option("--topic", options->topics,
+                  "LaserScan topic (default: the bag's only one); several: one scanner each");
   cmd->add_option("--scan-log", options->scan_logs, "footfall LD-A scan log(s), one per scanner");
   cmd->add_option("--scanner-pose", options->scanner_poses,
                   "NAME=X,Y,Z[,YAW_DEG]: scanner NAME's pose instead of the recorded one "

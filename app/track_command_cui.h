@@ -7,12 +7,12 @@
 
 namespace footfall {
 
-/// `footfall track cui (--bag FILE [--topic T] | --scan-log FILE...) [--scanner-pose
+/// `footfall track cui (--bag FILE [--topic T]... | --scan-log FILE...) [--scanner-pose
 /// NAME=X,Y,Z[,YAW_DEG]]... [--video FILE --camera-calibration FILE [--video-start-s S]
 /// [--video-fps F] [--vision-only]] [--config cui.yaml] [--set key=value]... --out DIR`:
 /// runs the tracker of Cui et al. 2005
 /// (trackers/cui, docs/cui.md) on recorded scans, without the simulator: a ROS 1
-/// bag of sensor_msgs/LaserScan (one scanner, in its own frame) or footfall's own
+/// bag of sensor_msgs/LaserScan (one scanner per topic, in its own frame) or footfall's own
 /// LD-A scan logs (one file per scanner, world frame); laser-only, or with a
 /// video and its camera's calibration (pose included) the laser + vision fusion,
 /// or with --vision-only its vision-only variant (CuiFusionSources::kVisionOnly).
@@ -32,7 +32,7 @@ void AddTrackCuiCommand(CLI::App& track);
 /// @throws InputError for bad files, flags and configuration values.
 struct TrackCuiOptions {
   std::string bag{};                     ///< --bag
-  std::string topic{};                   ///< --topic
+  std::vector<std::string> topics{};     ///< --topic: one scanner each
   std::vector<std::string> scan_logs{};  ///< --scan-log
   std::vector<std::string> scanner_poses{};  ///< --scanner-pose NAME=X,Y,Z[,YAW_DEG]
   std::string video{};                   ///< --video: runs the fusion

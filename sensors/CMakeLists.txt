@@ -28,11 +28,14 @@ target_link_libraries(sensors_io PRIVATE opencv_core opencv_imgproc opencv_video
 # ROS 1 bags (ros_laser_bag.cc) with Debian's rosbag_storage, no ROS install; its
 # pkg-config file is broken (no pluginlib.pc), hence the folders and libraries by
 # name. ROS's message headers need C++17 (std::allocator<void>::rebind).
-target_include_directories(sensors_io SYSTEM PRIVATE /usr/include/pluginlib /usr/include/class_loader
-                           /usr/include/rcpputils /usr/include/rcutils
+# (The tests' bag writer, tests/sensors/ros_bag_test_writer.cc, uses the same.)
+add_library(ros_bag_headers INTERFACE)
+target_include_directories(ros_bag_headers SYSTEM INTERFACE /usr/include/pluginlib
+                           /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
                            /usr/include/ament_index_cpp)
-target_link_libraries(sensors_io PRIVATE rosbag_storage roscpp_serialization rostime cpp_common
-                      console_bridge boost_filesystem)
+target_link_libraries(ros_bag_headers INTERFACE rosbag_storage roscpp_serialization rostime
+                      cpp_common console_bridge boost_filesystem)
+target_link_libraries(sensors_io PRIVATE ros_bag_headers)
 set_source_files_properties(io/ros_bag_messages.cc PROPERTIES COMPILE_OPTIONS -std=c++17)
 
 # The default HDL-64E calibration table is built into the program, so that a run

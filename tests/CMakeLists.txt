@@ -24,7 +24,7 @@ footfall_module_tests(metrics metrics)
 add_test(NAME metrics_reference_check
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/metrics/reference_check.py $<TARGET_FILE:footfall> 1 100
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-footfall_module_tests(app footfall_cli)
+footfall_module_tests(app footfall_cli ros_bag_test_writer)
 # footfall regress on the fixed scenarios of scenarios/regression/: fails when a
 # tracker got worse than the committed expectations.
 add_test(NAME regress COMMAND footfall regress --out ${CMAKE_BINARY_DIR}/regress

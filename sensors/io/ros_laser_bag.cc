@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "base/input_error.h"
@@ -52,18 +53,30 @@ std::vector<RosBagTopic> ListRosBagTopics(const std::filesystem::path& bag) {
   return out;
 }
 
-std::vector<LaserScan> ReadRosLaserBag(const std::filesystem::path& bag,
-                                       const RosLaserBagOptions& options) {
-  RequireFile(bag);
-  const std::string topic = ResolveTopic(bag, options.topic);
-  const std::vector<ros_bag::RawLaserScan> raw = ros_bag::ReadLaserScans(bag.string(), topic);
-  std::vector<LaserScan> scans;
-  scans.reserve(raw.size());
+namespace {
+
+// One topic's messages, as the bag holds them.
+struct RawTopic {
+  std::string topic;
+  std::vector<ros_bag::RawLaserScan> raw;
+};
+
+double Stamp(const ros_bag::RawLaserScan& m) { return m.stamp_s != 0.0 ? m.stamp_s : m.bag_time_s; }
+
+RawTopic ReadRawTopic(const std::filesystem::path& bag, const std::string& topic) {
+  RawTopic t;
+  t.topic = ResolveTopic(bag, topic);
+  t.raw = ros_bag::ReadLaserScans(bag.string(), t.topic);
+  return t;
+}
+
+// Every scan of `t` as a stream scan whose clock starts at the stamp t0_s.
+void ConvertTopic(const std::filesystem::path& bag, const RawTopic& t, double t0_s,
+                  const RosLaserBagOptions& options, std::vector<LaserScan>* scans) {
   const double deg = 180.0 / std::numbers::pi;
-  double t0_s = 0.0;
-  for (std::size_t n = 0; n < raw.size(); ++n) {
-    const ros_bag::RawLaserScan& m = raw[n];
-    const std::string where = bag.string() + ": topic " + topic + ", scan " + std::to_string(n);
+  for (std::size_t n = 0; n < t.raw.size(); ++n) {
+    const ros_bag::RawLaserScan& m = t.raw[n];
+    const std::string where = bag.string() + ": topic " + t.topic + ", scan " + std::to_string(n);
     if (!(m.angle_increment_rad > 0)) {
       throw InputError(where + ": angle_increment " + std::to_string(m.angle_increment_rad) +
                        "; expected > 0");
@@ -72,14 +85,12 @@ std::vector<LaserScan> ReadRosLaserBag(const std::filesystem::path& bag,
       throw InputError(where + ": " + std::to_string(m.intensities.size()) + " intensities for " +
                        std::to_string(m.ranges_m.size()) + " ranges; expected as many or none");
     }
-    const double stamp_s = m.stamp_s != 0.0 ? m.stamp_s : m.bag_time_s;
-    if (n == 0) t0_s = stamp_s;
     LaserScan s;
     s.sensor_id = options.sensor_id;
     s.sensor_name = m.frame_id;
     s.index = static_cast<std::int64_t>(n);
     s.X_WS = options.X_WS;
-    s.t_start_s = stamp_s - t0_s;
+    s.t_start_s = Stamp(m) - t0_s;
     const std::size_t beams = m.ranges_m.size();
     s.t_end_s = s.t_start_s + (beams == 0 ? 0.0 : (beams - 1) * m.time_increment_s);
     s.angle_min_deg = m.angle_min_rad * deg;
@@ -103,8 +114,38 @@ std::vector<LaserScan> ReadRosLaserBag(const std::filesystem::path& bag,
       r.p_S = Eigen::Vector3d(range_m * std::cos(a_rad), range_m * std::sin(a_rad), 0.0);
       r.p_W = options.X_WS * r.p_S;
     }
-    scans.push_back(std::move(s));
+    scans->push_back(std::move(s));
   }
+}
+
+}  // namespace
+
+std::vector<LaserScan> ReadRosLaserBag(const std::filesystem::path& bag,
+                                       const RosLaserBagOptions& options) {
+  RequireFile(bag);
+  const RawTopic t = ReadRawTopic(bag, options.topic);
+  std::vector<LaserScan> scans;
+  scans.reserve(t.raw.size());
+  ConvertTopic(bag, t, t.raw.empty() ? 0.0 : Stamp(t.raw.front()), options, &scans);
+  return scans;
+}
+
+std::vector<LaserScan> ReadRosLaserBagTopics(const std::filesystem::path& bag,
+                                             const std::vector<std::string>& topics) {
+  RequireFile(bag);
+  std::vector<RawTopic> read;
+  double t0_s = std::numeric_limits<double>::infinity();
+  for (const std::string& topic : topics) {
+    read.push_back(ReadRawTopic(bag, topic));
+    if (!read.back().raw.empty()) t0_s = std::min(t0_s, Stamp(read.back().raw.front()));
+  }
+  std::vector<LaserScan> scans;
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    ConvertTopic(bag, read[i], t0_s, {.topic = read[i].topic, .sensor_id = static_cast<int>(i)},
+                 &scans);
+  }
+  std::stable_sort(scans.begin(), scans.end(),
+                   [](const LaserScan& a, const LaserScan& b) { return a.t_end_s < b.t_end_s; });
   return scans;
 }
 

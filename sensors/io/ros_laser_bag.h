@@ -55,6 +55,15 @@ struct RosLaserBagOptions {
 std::vector<LaserScan> ReadRosLaserBag(const std::filesystem::path& bag,
                                        const RosLaserBagOptions& options = {});
 
+/// The scans of several sensor_msgs/LaserScan topics of one bag, one scanner
+/// per topic (a robot's front and rear scanners, say), as ReadRosLaserBag reads
+/// each but on one clock: seconds since the earliest first stamp of all the
+/// topics, so that the scanners' scans interleave as they were taken. Scanner i
+/// is topics[i]: sensor_id i, X_WS identity; all scans sorted by t_end_s.
+/// @throws InputError as ReadRosLaserBag, for any of the topics.
+std::vector<LaserScan> ReadRosLaserBagTopics(const std::filesystem::path& bag,
+                                             const std::vector<std::string>& topics);
+
 /// One geometry_msgs/PoseArray message: the (x, y) of its poses, in its frame.
 /// Leg tracker training bags label legs this way (shared/data/real/SOURCES.md).
 struct RosPoseArray {

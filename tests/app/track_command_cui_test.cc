@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -15,6 +16,7 @@
 #include "metrics/score.h"
 #include "sensors/io/scan_log.h"
 #include "tests/real_data.h"
+#include "tests/sensors/ros_bag_test_writer.h"
 #include "tests/trackers/cui_test_util.h"
 
 namespace footfall {
@@ -78,21 +80,29 @@ TEST(TrackCuiCommandTest, TracksFromScanLogsOfTwoScanners) {
   std::filesystem::remove_all(dir);
 }
 
+// One person walking through a room with two desks, seen by two scanners
+// whose backgrounds share the room's walls.
+struct RoomWithTwoScanners {
+  testing::Scene scene;
+  std::vector<testing::Scanner> scanners{
+      {.id = 0, .p_W = {0, -1}, .yaw_deg = 90},
+      {.id = 1, .p_W = {0.5, 6}, .yaw_deg = -90, .phase_s = 0.01}};
+  RoomWithTwoScanners() {
+    scene.walkers.push_back({.start_W = {-4.0, 2.0}, .velocity_W = {1.3, 0.0}});
+    testing::AddBox(&scene, -8, -3, 8, 9);
+    testing::AddBox(&scene, -6, 4.5, -5, 5.5);
+    testing::AddBox(&scene, 3, 7, 5, 7.8);
+  }
+};
+
 // Scan logs of two scanners in a room, the second's pose then given 30 cm and
 // 2 degrees off (--scanner-pose): register_scanners finds it again by the
 // backgrounds, and cui_run.yaml says where.
 TEST(TrackCuiCommandTest, ScannerPoseReplacesARecordedPoseAndRegistrationRefinesIt) {
-  using testing::Scanner;
-  testing::Scene scene;
-  scene.walkers.push_back({.start_W = {-4.0, 2.0}, .velocity_W = {1.3, 0.0}});
-  testing::AddBox(&scene, -8, -3, 8, 9);  // the room and two desks
-  testing::AddBox(&scene, -6, 4.5, -5, 5.5);
-  testing::AddBox(&scene, 3, 7, 5, 7.8);
-  const std::vector<Scanner> scanners{{.id = 0, .p_W = {0, -1}, .yaw_deg = 90},
-                                      {.id = 1, .p_W = {0.5, 6}, .yaw_deg = -90, .phase_s = 0.01}};
+  const RoomWithTwoScanners room;
   const std::filesystem::path dir = TempDir("placed");
   TrackCuiOptions o;
-  o.scan_logs = WriteScanLogs(scene, scanners, 3.0, dir);
+  o.scan_logs = WriteScanLogs(room.scene, room.scanners, 3.0, dir);
   o.out = (dir / "out").string();
   o.scanner_poses = {"s1=0.8,6.1,0.16,-88"};
   o.overrides = {"register_scanners=true"};
@@ -116,6 +126,44 @@ TEST(TrackCuiCommandTest, ScannerPoseReplacesARecordedPoseAndRegistrationRefines
   o.scanner_poses = {"1,2,3"};
   EXPECT_THAT([&] { RunTrackCui(o); },
               ThrowsMessage<InputError>(HasSubstr("expected NAME=X,Y,Z[,YAW_DEG]")));
+  std::filesystem::remove_all(dir);
+}
+
+// The same room's two scanners recorded as two topics of one ROS bag, in their
+// own frames (a bag carries no poses): --scanner-pose places the first, a
+// rough pose the second, and register_scanners finds the second's.
+TEST(TrackCuiCommandTest, TwoScannersInOneBagArePlacedByTheirBackgrounds) {
+  const RoomWithTwoScanners room;
+  std::vector<testing::BagLaserScan> messages;
+  for (const LaserScan& scan : testing::CastAll(room.scene, room.scanners, 3.0)) {
+    testing::BagLaserScan& m = messages.emplace_back();
+    m.topic = "/" + scan.sensor_name + "/scan";
+    m.frame_id = scan.sensor_name;
+    m.stamp_s = 1700000000.0 + scan.t_start_s;
+    m.angle_min_rad = scan.angle_min_deg * std::numbers::pi / 180.0;
+    m.angle_increment_rad = scan.angle_increment_deg * std::numbers::pi / 180.0;
+    m.time_increment_s = (scan.t_end_s - scan.t_start_s) / (scan.returns.size() - 1);
+    m.range_min_m = 0.05;
+    m.range_max_m = 70.0;
+    for (const LaserReturn& r : scan.returns) {
+      m.ranges_m.push_back(r.has_return ? static_cast<float>(r.range_m) : 0.0f);
+    }
+  }
+  const std::filesystem::path dir = TempDir("bag2");
+  const std::filesystem::path bag = dir / "two_scanners.bag";
+  testing::WriteLaserScanBag(bag.string(), messages);
+  TrackCuiOptions o{.bag = bag.string(),
+                    .topics = {"/s0/scan", "/s1/scan"},
+                    .scanner_poses = {"s0=0,-1,0.16,90", "s1=0.8,6.1,0.16,-88"},
+                    .overrides = {"register_scanners=true"},
+                    .out = (dir / "out").string()};
+  EXPECT_EQ(RunTrackCui(o), 1);
+  const YAML::Node placed = YAML::LoadFile((dir / "out" / "cui_run.yaml").string());
+  const YAML::Node second = placed["placed_scanners"][1];
+  EXPECT_EQ(second["sensor"].as<std::string>(), "s1");
+  EXPECT_NEAR(second["found"][0].as<double>(), 0.5, 0.005);
+  EXPECT_NEAR(second["found"][1].as<double>(), 6.0, 0.005);
+  EXPECT_NEAR(second["found"][2].as<double>(), -90.0, 0.05);
   std::filesystem::remove_all(dir);
 }
 
@@ -166,7 +214,7 @@ TEST(TrackCuiCommandTest, RunsOnARealBag) {
   const std::filesystem::path bag = RealData("leg_tracker_2d_laser/positive_1.bag");
   FOOTFALL_REQUIRE_REAL_DATA(bag);
   const std::filesystem::path dir = TempDir("bag");
-  TrackCuiOptions o{.bag = bag.string(), .topic = "right_scan", .out = (dir / "out").string()};
+  TrackCuiOptions o{.bag = bag.string(), .topics = {"right_scan"}, .out = (dir / "out").string()};
   EXPECT_GE(RunTrackCui(o), 1);
   EXPECT_THAT(Slurp(dir / "out" / "cui.yaml"), HasSubstr("frame_rate_hz: 7.5\n"));
   std::filesystem::remove_all(dir);

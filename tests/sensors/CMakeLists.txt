@@ -9,8 +9,13 @@ footfall_add_test(sensors_tests SOURCES ${sim_tests} LIBS sensors sensors_io)
 file(GLOB io_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/velodyne_*_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/scan_log_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/ros_*_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/mount_trajectory_test.cc)
+# Small LaserScan bags for the tests (C++17: ROS's message headers need it).
+add_library(ros_bag_test_writer STATIC ros_bag_test_writer.cc)
+target_include_directories(ros_bag_test_writer PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(ros_bag_test_writer PRIVATE ros_bag_headers)
+set_source_files_properties(ros_bag_test_writer.cc PROPERTIES COMPILE_OPTIONS -std=c++17)
 if(io_tests)
-  footfall_add_test(sensors_io_tests SOURCES ${io_tests} LIBS sensors_io)
+  footfall_add_test(sensors_io_tests SOURCES ${io_tests} LIBS sensors_io ros_bag_test_writer)
 endif()
 
 # Camera model and calibration files, checked against OpenCV's own projectPoints.

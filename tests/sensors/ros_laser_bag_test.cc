@@ -3,10 +3,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <tuple>
 
 #include "base/input_error.h"
 #include "tests/real_data.h"
+#include "tests/sensors/ros_bag_test_writer.h"
 
 namespace footfall {
 namespace {
@@ -114,6 +118,41 @@ TEST(RosLaserBagTest, BadInputIsOneLocatedError) {
               ThrowsMessage<InputError>(HasSubstr("no topic '/scan'; the bag has")));
   EXPECT_THAT([&] { ReadRosLaserBag(bag, {.topic = "/leg_cluster_positions"}); },
               ThrowsMessage<InputError>(HasSubstr("expected sensor_msgs/LaserScan")));
+}
+
+// Two scanners in one bag, their first scans 50 ms apart: one clock from the
+// earlier one's first stamp, scans interleaved by their ends.
+TEST(RosLaserBagTest, SeveralTopicsAreSeveralScannersOnOneClock) {
+  const std::string name = "footfall_two_scanners_" + std::to_string(::getpid()) + ".bag";
+  const std::filesystem::path bag = std::filesystem::temp_directory_path() / name;
+  std::vector<testing::BagLaserScan> messages;
+  for (int k = 0; k < 3; ++k) {
+    for (const auto& [topic, frame, offset_s] :
+         {std::tuple{"/front/scan", "front", 0.05}, std::tuple{"/rear/scan", "rear", 0.0}}) {
+      messages.push_back({.topic = topic, .frame_id = frame, .stamp_s = 1000.0 + offset_s + 0.1 * k,
+                          .angle_min_rad = -0.1, .angle_increment_rad = 0.1,
+                          .time_increment_s = 0.001, .range_min_m = 0.1, .range_max_m = 20.0,
+                          .ranges_m = {2.0f, 0.0f, 3.0f}});
+    }
+  }
+  testing::WriteLaserScanBag(bag.string(), messages);
+  const std::vector<LaserScan> scans = ReadRosLaserBagTopics(bag, {"/front/scan", "/rear/scan"});
+  ASSERT_EQ(scans.size(), 6u);
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    // rear (id 1) at 0, 0.1, 0.2 s; front (id 0) 50 ms after each.
+    EXPECT_EQ(scans[i].sensor_id, i % 2 == 0 ? 1 : 0) << i;
+    EXPECT_EQ(scans[i].sensor_name, i % 2 == 0 ? "rear" : "front") << i;
+    EXPECT_NEAR(scans[i].t_start_s, 0.1 * (i / 2) + (i % 2 == 0 ? 0.0 : 0.05), 1e-6) << i;
+    EXPECT_NEAR(scans[i].t_end_s - scans[i].t_start_s, 0.002, 1e-6) << i;
+    ASSERT_EQ(scans[i].returns.size(), 3u);
+    EXPECT_FALSE(scans[i].returns[1].has_return);  // 0 < range_min: no echo
+    EXPECT_NEAR(scans[i].returns[2].p_S.x(), 3.0 * std::cos(0.1), 1e-6);
+  }
+  // Without a topic the bag's two are ambiguous.
+  EXPECT_THAT([&] { ReadRosLaserBag(bag); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("2 sensor_msgs/LaserScan topics; expected exactly one")));
+  std::filesystem::remove(bag);
 }
 
 }  // namespace
