@@ -42,19 +42,6 @@ std::string ResolveTopic(const std::filesystem::path& bag, const std::string& to
   return scans.front();
 }
 
-}  // namespace
-
-std::vector<RosBagTopic> ListRosBagTopics(const std::filesystem::path& bag) {
-  RequireFile(bag);
-  std::vector<RosBagTopic> out;
-  for (const ros_bag::TopicInfo& t : ros_bag::ListTopics(bag.string())) {
-    out.push_back({t.topic, t.type, t.messages});
-  }
-  return out;
-}
-
-namespace {
-
 // One topic's messages, as the bag holds them.
 struct RawTopic {
   std::string topic;
@@ -119,6 +106,15 @@ void ConvertTopic(const std::filesystem::path& bag, const RawTopic& t, double t0
 }
 
 }  // namespace
+
+std::vector<RosBagTopic> ListRosBagTopics(const std::filesystem::path& bag) {
+  RequireFile(bag);
+  std::vector<RosBagTopic> out;
+  for (const ros_bag::TopicInfo& t : ros_bag::ListTopics(bag.string())) {
+    out.push_back({t.topic, t.type, t.messages});
+  }
+  return out;
+}
 
 std::vector<LaserScan> ReadRosLaserBag(const std::filesystem::path& bag,
                                        const RosLaserBagOptions& options) {

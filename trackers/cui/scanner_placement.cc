@@ -74,17 +74,17 @@ void ScannerPlacement::PlaceReady(const std::map<int, ScannerBackground>& backgr
       if (&s == &scanners_.front()) return;  // nobody is placed before the reference
       continue;
     }
-    Placed placed = Register(s, background);
+    std::vector<Eigen::Vector2d> points = background.BackgroundPoints_S();
+    Placed placed = Register(s, points);
     s.correction = placed.X_WS * placed.given_X_WS.inverse();
-    std::vector<Eigen::Vector2d> points_W = background.BackgroundPoints_S();
-    for (Eigen::Vector2d& p : points_W) p = placed.X_WS * p;
-    surface_W_.AddScan(points_W, ScanRegistrationOptions{}.normal_radius_m);
+    for (Eigen::Vector2d& p : points) p = placed.X_WS * p;  // now in the world frame
+    surface_W_.AddScan(points, ScanRegistrationOptions{}.normal_radius_m);
     placed_.push_back(std::move(placed));
   }
 }
 
-ScannerPlacement::Placed ScannerPlacement::Register(const Scanner& scanner,
-                                                    const ScannerBackground& background) const {
+ScannerPlacement::Placed ScannerPlacement::Register(
+    const Scanner& scanner, std::span<const Eigen::Vector2d> background_S) const {
   Placed placed{.sensor_id = scanner.sensor_id,
                 .name = scanner.name,
                 .reference = &scanner == &scanners_.front(),
@@ -97,8 +97,8 @@ ScannerPlacement::Placed ScannerPlacement::Register(const Scanner& scanner,
   options.final_distance_m = config_.registration_final_distance_m;
   const PoseSearch search{.max_offset_m = config_.registration_search_offset_m,
                           .max_yaw_deg = config_.registration_search_yaw_deg};
-  const ScanRegistration& r = placed.registration = SearchScanPose(
-      surface_W_, background.BackgroundPoints_S(), placed.given_X_WS, search, options);
+  const ScanRegistration& r = placed.registration =
+      SearchScanPose(surface_W_, background_S, placed.given_X_WS, search, options);
   const std::string what = "register_scanners: scanner '" + scanner.name + "' (id " +
                            std::to_string(scanner.sensor_id) + "), given at " +
                            PoseText(placed.given_X_WS) + ", best match at " + PoseText(r.X_WS) +

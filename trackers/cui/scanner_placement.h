@@ -2,6 +2,7 @@
 
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -59,7 +60,8 @@ class ScannerPlacement {
     std::optional<Eigen::Isometry2d> correction;             ///< Once placed.
   };
   void PlaceReady(const std::map<int, ScannerBackground>& backgrounds);
-  Placed Register(const Scanner& scanner, const ScannerBackground& background) const;
+  // `background_S`: the scanner's background points (ScannerBackground).
+  Placed Register(const Scanner& scanner, std::span<const Eigen::Vector2d> background_S) const;
 
   CuiLaserConfig config_;
   std::vector<Scanner> scanners_;  ///< In order of first scan; [0] is the reference.
