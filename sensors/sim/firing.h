@@ -16,10 +16,21 @@ struct Firing {
   std::int64_t index{0};  ///< Global firing number of the sensor, from 0 at the start.
   double t_s{0.0};        ///< Exact firing time.
   int beam{0};            ///< Beam (LD-A) or laser id (Velodyne).
+  /// Which of the sensor's fixed directions in its own frame it fires in (the
+  /// model's num_directions()): the key of a static mount's StaticHitCache.
+  std::uint32_t direction{0};
   double azimuth_deg{0.0};  ///< As reported (see LaserReturn::azimuth_deg).
   Eigen::Vector3d origin_S{0.0, 0.0, 0.0};
   Eigen::Vector3d direction_S{1.0, 0.0, 0.0};  ///< Unit.
 };
+
+/// std::round of x >= 0 (half away from zero) as an integer, inline: the
+/// library's calls took 15 % of the HDL-64E's measuring (perf). x - trunc(x)
+/// is exact, so halves go the same way. @pre 0 <= x < 2^63
+inline std::int64_t RoundPositive(double x) {
+  const auto n = static_cast<std::int64_t>(x);
+  return x - static_cast<double>(n) >= 0.5 ? n + 1 : n;
+}
 
 /// What a beam truly hit (the ray caster's answer).
 struct TrueHit {

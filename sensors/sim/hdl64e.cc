@@ -100,8 +100,8 @@ static double Revolutions(double rate_hz, std::int64_t column) {
 
 double Hdl64eModel::ColumnRotationDeg(std::int64_t column) const {
   const double rev = Revolutions(config_.rotation_rate_hz, column);
-  const double hundredths = std::floor((rev - std::floor(rev)) * 36000.0);
-  return std::min(hundredths, 35999.0) / 100.0;
+  const double hundredths = std::floor((rev - std::floor(rev)) * kRotationSteps);
+  return std::min(hundredths, kRotationSteps - 1.0) / 100.0;
 }
 
 std::int64_t Hdl64eModel::SweepOfColumn(std::int64_t column) const {
@@ -117,6 +117,9 @@ void Hdl64eModel::FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing
     const double t_column_s = ColumnTime(c);
     if (t_column_s >= t_end_s) break;
     const double rotation_deg = ColumnRotationDeg(c);
+    // Directions step * 64 + laser (num_directions).
+    const auto column_direction =
+        static_cast<std::uint32_t>(std::lround(rotation_deg * 100.0) * num_lasers());
     // The encoder turns clockwise seen from above.
     const double rotation_rad = rotation_deg * std::numbers::pi / 180.0;
     const Eigen::Matrix3d R = Eigen::AngleAxisd(-rotation_rad, Eigen::Vector3d::UnitZ()).matrix();
@@ -127,6 +130,7 @@ void Hdl64eModel::FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing
       f.index = c * num_lasers() + laser;
       f.t_s = t_s;
       f.beam = laser;
+      f.direction = column_direction + static_cast<std::uint32_t>(laser);
       f.azimuth_deg = rotation_deg;
       f.origin_S = R * origin0_S_[laser];
       f.direction_S = R * direction0_S_[laser];
@@ -161,15 +165,17 @@ LaserReturn Hdl64eModel::Measure(const Firing& firing, const TrueHit& hit, Firin
   const VelodyneLaser& laser = calibration_.lasers[static_cast<std::size_t>(firing.beam)];
   const double lsb_m = calibration_.distance_resolution_m;
   const double noise_m = c.range_noise_sigma_m * noise.Value();
-  const double raw = std::round((d + noise_m - laser.dist_correction_m) / lsb_m);
-  if (raw < 1.0 || raw > 65535.0) return r;  // 0 means "no return" in the packet
+  const double units = (d + noise_m - laser.dist_correction_m) / lsb_m;
+  // 0 means "no return" in the packet: raw in [1, 65535], units rounded.
+  if (!(units >= 0.5 && units < 65535.5)) return r;
+  const double raw = static_cast<double>(RoundPositive(units));
   r.has_return = true;
   r.range_m = raw * lsb_m + laser.dist_correction_m;
   r.p_S = firing.origin_S + r.range_m * firing.direction_S;
   // (reference / max(d, reference))^k
   const double falloff = d > c.intensity_reference_range_m ? reference_range_k_ / d_k : 1.0;
   r.intensity = static_cast<std::uint8_t>(
-      std::clamp(std::lround(255.0 * rho * falloff), 1L, 255L));
+      std::clamp(RoundPositive(255.0 * rho * falloff), std::int64_t{1}, std::int64_t{255}));
   return r;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -116,6 +117,8 @@ class Hdl64eModel {
   static constexpr double kPacketsPerSecond = 3472.0;
   static constexpr int kColumnsPerPacket = 6;
   static constexpr int kLasersPerBlock = 32;
+  /// The encoder's steps in a turn: the packet carries rotation in 0.01 deg.
+  static constexpr int kRotationSteps = 36000;
 
   /// @pre calibration.num_lasers() == 64
   Hdl64eModel(const Hdl64eConfig& config, VelodyneCalibration calibration);
@@ -134,6 +137,11 @@ class Hdl64eModel {
   /// Every firing with t_s in [t_begin_s, t_end_s), in firing order; firing
   /// index g = column * 64 + laser.
   void FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing>* out) const;
+  /// The directions a firing can take in the sensor frame (Firing::direction):
+  /// each laser at each encoder step, step * 64 + laser (a column's together).
+  std::size_t num_directions() const {
+    return static_cast<std::size_t>(num_lasers()) * kRotationSteps;
+  }
   /// The sensor's reading of a beam's true hit; as LdaModel::Measure.
   LaserReturn Measure(const Firing& firing, const TrueHit& hit, FiringRng rng) const;
   /// The sub-ray pattern of a divergent beam; nullptr when beam_divergence_mrad

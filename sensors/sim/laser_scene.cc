@@ -101,6 +101,39 @@ struct CastContext {
 // pass moves at least 0.1 mm, so a bounded number of static casts suffices.
 constexpr int kMaxStaticCasts = 64;
 
+RTCRayHit NewRayHit(const SceneRay& ray, float time) {
+  RTCRayHit rh;
+  rh.ray.org_x = static_cast<float>(ray.origin_W.x());
+  rh.ray.org_y = static_cast<float>(ray.origin_W.y());
+  rh.ray.org_z = static_cast<float>(ray.origin_W.z());
+  rh.ray.dir_x = static_cast<float>(ray.direction_W.x());
+  rh.ray.dir_y = static_cast<float>(ray.direction_W.y());
+  rh.ray.dir_z = static_cast<float>(ray.direction_W.z());
+  rh.ray.time = time;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = static_cast<float>(ray.max_distance_m);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+static_assert(StaticFirstHit::kNone == RTC_INVALID_GEOMETRY_ID);
+// |cos| of the angle between a beam and the surface it meets.
+double CosIncidence(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction) {
+  return std::abs(normal.normalized().dot(direction));
+}
+
+StaticFirstHit FirstHitOf(const RTCRayHit& rh, const Eigen::Vector3d& direction_W) {
+  const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+  return {.distance_m = rh.ray.tfar,
+          .geometry = rh.hit.geomID,
+          .cos_incidence =
+              hit ? CosIncidence({rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, direction_W) : 0.0};
+}
+
 const MovingMesh::Topology& BoxTopology() {
   static const MovingMesh::Topology topology = [] {
     TriangleMesh box;
@@ -214,17 +247,16 @@ struct LaserScene::Impl {
     }
   }
 
-  // Goes on from `rh`, the ray's first cast against the static scene, through
-  // the foliage it passes to where it stops.
-  TrueHit StaticHit(const SceneRay& ray, RTCRayHit rh) const {
+  // Goes on from `first`, the ray's first cast against the static scene,
+  // through the foliage it passes to where it stops.
+  TrueHit StaticHit(const SceneRay& ray, StaticFirstHit first) const {
     TrueHit hit;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    const auto tfar = static_cast<float>(ray.max_distance_m);
-    FiringRng foliage_rng(ray.foliage_key, ray.index);
-    for (int cast = 1; rh.hit.geomID != RTC_INVALID_GEOMETRY_ID; ++cast) {
-      const double distance_m = rh.ray.tfar;
-      const StaticInfo& info = static_info[rh.hit.geomID];
+    // Most rays stop at their first surface: the foliage's stream and a
+    // context for casting on are made only for those that do not.
+    std::optional<FiringRng> foliage_rng;
+    for (int cast = 1; first.geometry != StaticFirstHit::kNone; ++cast) {
+      const double distance_m = first.distance_m;
+      const StaticInfo& info = static_info[first.geometry];
       bool stop = true;
       if (info.foliage) {
         // Entering when the ray runs against the ellipsoid's outward gradient.
@@ -232,22 +264,24 @@ struct LaserScene::Impl {
         const Eigen::Vector3d gradient =
             (p - info.crown_centre).cwiseProduct(info.crown_inv_axes2);
         const bool entering = gradient.dot(ray.direction_W) < 0.0;
-        stop = entering && foliage_rng.Uniform() >= info.transmittance;
+        if (entering && !foliage_rng) foliage_rng.emplace(ray.foliage_key, ray.index);
+        stop = entering && foliage_rng->Uniform() >= info.transmittance;
       }
       if (stop) {
         hit.hit = true;
         hit.distance_m = distance_m;
-        hit.cos_incidence =
-            CosIncidence({rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z}, ray.direction_W);
+        hit.cos_incidence = first.cos_incidence;
         hit.label = info.label;
         hit.reflectivity = info.reflectivity;
         break;
       }
       if (cast == kMaxStaticCasts) break;
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      RTCRayHit rh = NewRayHit(ray, 0.0f);
       rh.ray.tnear = static_cast<float>(distance_m + 1e-4);
-      rh.ray.tfar = tfar;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
       rtcIntersect1(static_scene, &context, &rh);
+      first = FirstHitOf(rh, ray.direction_W);
     }
     return hit;
   }
@@ -270,10 +304,6 @@ struct LaserScene::Impl {
   void CastVisits(const SceneRay& ray, TrueHit* hit) const;
   // A visit met at the end of `rh` (if any) as the answer for `ray`.
   void TakeVisitHit(const SceneRay& ray, const RTCRayHit& rh, TrueHit* hit) const;
-
-  static double CosIncidence(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction) {
-    return std::abs(normal.normalized().dot(direction));
-  }
 };
 
 LaserScene::LaserScene(const SceneConfig& scene) : impl_(std::make_unique<Impl>()) {
@@ -430,25 +460,6 @@ void LaserScene::Update(const World& world, double t_begin_s, double t_end_s,
 
 namespace {
 
-RTCRayHit NewRayHit(const SceneRay& ray, float time) {
-  RTCRayHit rh;
-  rh.ray.org_x = static_cast<float>(ray.origin_W.x());
-  rh.ray.org_y = static_cast<float>(ray.origin_W.y());
-  rh.ray.org_z = static_cast<float>(ray.origin_W.z());
-  rh.ray.dir_x = static_cast<float>(ray.direction_W.x());
-  rh.ray.dir_y = static_cast<float>(ray.direction_W.y());
-  rh.ray.dir_z = static_cast<float>(ray.direction_W.z());
-  rh.ray.time = time;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = static_cast<float>(ray.max_distance_m);
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  return rh;
-}
-
 // Lane i of a packet, as NewRayHit would make it of the same ray.
 void SetLane(RTCRayHit16& p, int i, const RTCRayHit& rh) {
   p.ray.org_x[i] = rh.ray.org_x;
@@ -553,7 +564,7 @@ TrueHit LaserScene::Cast(const SceneRay& ray) const {
   rtcInitIntersectContext(&static_context);
   RTCRayHit rh = NewRayHit(ray, 0.0f);
   rtcIntersect1(s.static_scene, &static_context, &rh);
-  TrueHit hit = s.StaticHit(ray, rh);
+  TrueHit hit = s.StaticHit(ray, FirstHitOf(rh, ray.direction_W));
   if (s.DuringAVisit(ray.t_s)) s.CastVisits(ray, &hit);
   return hit;
 }
@@ -562,13 +573,28 @@ TrueHit LaserScene::Cast(const SceneRay& ray) const {
 // packet, foliage passes (few rays reach a crown) one by one, then the visits
 // of those fired during one as another packet.
 void LaserScene::CastPacket(std::span<const SceneRay> rays, std::span<TrueHit> hits) const {
-  FOOTFALL_CHECK(rays.size() == hits.size() && rays.size() <= kPacket);
-  const Impl& s = *impl_;
+  std::array<StaticFirstHit, kPacket> first;
+  CastStaticFirst(rays, std::span(first.data(), rays.size()));
+  CastFrom(rays, std::span(first.data(), rays.size()), hits);
+}
+
+void LaserScene::CastStaticFirst(std::span<const SceneRay> rays,
+                                 std::span<StaticFirstHit> first) const {
+  FOOTFALL_CHECK(rays.size() == first.size() && rays.size() <= kPacket);
   alignas(64) RTCRayHit16 packet;
-  CastStaticLanes(s.static_scene, rays, &packet);
+  CastStaticLanes(impl_->static_scene, rays, &packet);
   for (std::size_t i = 0; i < rays.size(); ++i) {
-    hits[i] = s.StaticHit(rays[i], Lane(packet, static_cast<int>(i)));
+    first[i] = FirstHitOf(Lane(packet, static_cast<int>(i)), rays[i].direction_W);
   }
+}
+
+void LaserScene::CastFrom(std::span<const SceneRay> rays, std::span<const StaticFirstHit> first,
+                          std::span<TrueHit> hits) const {
+  FOOTFALL_CHECK(rays.size() == first.size() && rays.size() == hits.size() &&
+                 rays.size() <= kPacket);
+  const Impl& s = *impl_;
+  for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = s.StaticHit(rays[i], first[i]);
+  alignas(64) RTCRayHit16 packet;
   alignas(64) std::array<int, kPacket> valid{};
   std::array<MovingMesh::Ray, kPacket> visit_rays;
   bool any = false;

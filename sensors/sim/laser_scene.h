@@ -25,6 +25,15 @@ struct SceneRay {
   std::uint64_t index{0};
 };
 
+/// The first static surface a ray meets, before any foliage draw: the same
+/// every time a static sensor fires in the same direction (StaticHitCache).
+struct StaticFirstHit {  // 16 bytes, kept for every direction of a sensor
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  float distance_m;        ///< Along the ray, as Embree found it.
+  std::uint32_t geometry;  ///< The static geometry met; kNone: nothing within reach.
+  double cos_incidence;    ///< There, as TrueHit::cos_incidence.
+};
+
 /// The world as Embree sees it: the static scene (built once) and the people and
 /// vehicles of one time window [t_begin_s, t_end_s] (rebuilt by Update), each
 /// ray cast against the world as it is at the ray's own time.
@@ -105,6 +114,16 @@ class LaserScene {
   /// thread count, so that outputs stay byte-identical.
   /// @pre rays.size() == hits.size() <= kPacket; as Cast.
   void CastPacket(std::span<const SceneRay> rays, std::span<TrueHit> hits) const;
+  /// CastPacket in two halves. The first: each ray's first static surface
+  /// (one rtcIntersect16), each lane's answer whatever the other lanes.
+  /// @pre rays.size() == first.size() <= kPacket.
+  void CastStaticFirst(std::span<const SceneRay> rays, std::span<StaticFirstHit> first) const;
+  /// The second: from the rays' first static surfaces through the foliage
+  /// they pass, then the visits as one packet. CastPacket(rays, hits) is
+  /// CastStaticFirst(rays, first) then this.
+  /// @pre rays.size() == first.size() == hits.size() <= kPacket; as Cast.
+  void CastFrom(std::span<const SceneRay> rays, std::span<const StaticFirstHit> first,
+                std::span<TrueHit> hits) const;
   /// The distance to the nearest static triangle (infinity if none), with
   /// nothing else done: plain Embree casting, the baseline of the benchmarks.
   double CastStatic(const SceneRay& ray) const;

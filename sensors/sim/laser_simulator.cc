@@ -12,6 +12,7 @@
 
 #include "base/check.h"
 #include "base/random.h"
+#include "sensors/sim/static_hit_cache.h"
 
 namespace footfall {
 
@@ -23,6 +24,9 @@ struct LaserSimulator::Unit {
   std::uint64_t foliage_key{0};
   std::uint64_t subray_foliage_key{0};  // divergent HDL-64E beams' sub-rays
   double max_distance_m{0.0};
+  // A static mount's first static hits by direction (single-ray beams only):
+  // filled as its rays are cast, hence mutable in the const casting.
+  mutable std::optional<StaticHitCache> static_hits;
   // The frame being filled: a scan (LD-A) or a sweep (HDL-64E).
   std::optional<LaserScan> scan;
   std::optional<LaserSweep> sweep;
@@ -93,6 +97,10 @@ LaserSimulator::LaserSimulator(const SceneConfig& scene, std::vector<LaserSensor
       unit->hdl.emplace(hdl, LoadHdl64eCalibration(hdl));
       unit->max_distance_m = hdl.max_range_m;
     }
+    if (sensors_[i].trajectory.empty() && !(unit->hdl && unit->hdl->divergence())) {
+      unit->static_hits.emplace(unit->lda ? unit->lda->num_directions()
+                                          : unit->hdl->num_directions());
+    }
     units_.push_back(std::move(unit));
     FOOTFALL_CHECK(sensors_[i].trajectory.empty() ||
                    sensors_[i].X_WS.matrix() == Eigen::Matrix4d::Identity());
@@ -130,6 +138,38 @@ struct LaserSimulator::TileScratch {
   std::vector<TrueHit> hits;
   std::vector<std::uint32_t> by_laser;  // the tile's firings, laser after laser
 };
+
+// The first static hits of a packet of a static mount's rays: those of the
+// directions kept, the others cast (as a packet of their own: a lane's answer
+// does not depend on the packet) and kept.
+void LaserSimulator::StaticFirstHits(const Unit& u, std::span<const Firing* const> firings,
+                                     std::span<const SceneRay> rays,
+                                     std::span<StaticFirstHit> first) const {
+  constexpr std::size_t kPacket = LaserScene::kPacket;
+  StaticHitCache& cache = *u.static_hits;
+  std::array<std::size_t, kPacket> lane, direction;
+  std::array<bool, kPacket> claimed;
+  std::array<SceneRay, kPacket> missed;
+  std::size_t n = 0;
+  for (std::size_t j = 0; j < rays.size(); ++j) {
+    const std::size_t d = firings[j]->direction;
+    if (const StaticFirstHit* kept = cache.Find(d)) {
+      first[j] = *kept;
+      continue;
+    }
+    lane[n] = j;
+    direction[n] = d;
+    claimed[n] = cache.Claim(d);
+    missed[n++] = rays[j];
+  }
+  if (n == 0) return;
+  std::array<StaticFirstHit, kPacket> cast;
+  scene_.CastStaticFirst(std::span(missed.data(), n), std::span(cast.data(), n));
+  for (std::size_t q = 0; q < n; ++q) {
+    first[lane[q]] = cast[q];
+    if (claimed[q]) cache.Store(direction[q], cast[q]);
+  }
+}
 
 // Casts and measures the tile's firings, all of one sensor, into `returns`
 // (one per firing, in order): in packets (CastPackets), a divergent beam as
@@ -202,7 +242,9 @@ void LaserSimulator::CastPackets(const Unit& u, TileScratch& t) const {
   } else {
     for (std::size_t i = 0; i < n; ++i) t.by_laser[i] = static_cast<std::uint32_t>(i);
   }
+  std::array<const Firing*, kPacket> firings;
   std::array<SceneRay, kPacket> rays;
+  std::array<StaticFirstHit, kPacket> first;
   std::array<TrueHit, kPacket> hits;
   for (std::size_t k = 0; k < n;) {
     // A packet: up to kPacket firings of one laser (any beams of an LD-A).
@@ -211,9 +253,16 @@ void LaserSimulator::CastPackets(const Unit& u, TileScratch& t) const {
     for (; m < kPacket && k + m < n; ++m) {
       const std::uint32_t i = t.by_laser[k + m];
       if (u.hdl && t.firings[i]->beam != beam) break;
+      firings[m] = t.firings[i];
       rays[m] = t.rays[i];
     }
-    scene_.CastPacket(std::span(rays.data(), m), std::span(hits.data(), m));
+    const std::span<const SceneRay> packet(rays.data(), m);
+    if (u.static_hits) {
+      StaticFirstHits(u, std::span(firings.data(), m), packet, std::span(first.data(), m));
+    } else {
+      scene_.CastStaticFirst(packet, std::span(first.data(), m));
+    }
+    scene_.CastFrom(packet, std::span(first.data(), m), std::span(hits.data(), m));
     for (std::size_t j = 0; j < m; ++j) t.hits[t.by_laser[k + j]] = hits[j];
     k += m;
   }

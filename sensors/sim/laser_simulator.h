@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
@@ -121,6 +122,8 @@ class LaserSimulator {
   TrueHit CastDivergent(const Unit& unit, const BeamDivergence& beam, const SceneRay& ray) const;
   void CastFirings(const Tile& tile, LaserReturn* returns) const;
   void CastPackets(const Unit& unit, TileScratch& scratch) const;
+  void StaticFirstHits(const Unit& unit, std::span<const Firing* const> firings,
+                       std::span<const SceneRay> rays, std::span<StaticFirstHit> first) const;
   LaserScene scene_;
   std::vector<LaserSensor> sensors_;
   std::vector<std::unique_ptr<Unit>> units_;

@@ -47,6 +47,7 @@ void LdaModel::FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing>* 
       f.index = n * c.num_beams + j;
       f.t_s = t_s;
       f.beam = j;
+      f.direction = static_cast<std::uint32_t>(j);
       f.azimuth_deg = c.angle_min_deg() + j * c.angle_increment_deg();
       f.direction_S = direction_S_[static_cast<std::size_t>(j)];
       out->push_back(f);
@@ -68,7 +69,7 @@ LaserReturn LdaModel::Measure(const Firing& firing, const TrueHit& hit, FiringRn
   r.range_m = std::max(0.0, hit.distance_m + c.range_noise_sigma_m * noise.Value());
   r.p_S = firing.origin_S + r.range_m * firing.direction_S;
   r.intensity = static_cast<std::uint8_t>(
-      std::clamp(std::lround(255.0 * hit.reflectivity * hit.cos_incidence), 0L, 255L));
+      std::min(RoundPositive(255.0 * hit.reflectivity * hit.cos_incidence), std::int64_t{255}));
   return r;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -64,6 +65,9 @@ class LdaModel {
   /// Every firing with t_s in [t_begin_s, t_end_s), in firing order; firing
   /// index g = scan * num_beams + beam.
   void FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing>* out) const;
+  /// The directions a firing can take in the sensor frame (Firing::direction):
+  /// its beam.
+  std::size_t num_directions() const { return static_cast<std::size_t>(config_.num_beams); }
   /// The sensor's reading of a beam's true hit (range, noise, dropout,
   /// intensity); `label`, `t_s`, `beam`, `azimuth_deg` and p_S are filled, p_W
   /// is left to the caller (it knows the pose). `rng` is the firing's own stream.

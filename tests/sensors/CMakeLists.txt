@@ -3,7 +3,8 @@
 file(GLOB sim_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lda_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/hdl64e_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/laser_*_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/ray_coverage_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/moving_mesh_test.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/beam_divergence_test.cc)
+     ${CMAKE_CURRENT_SOURCE_DIR}/beam_divergence_test.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/static_hit_cache_test.cc)
 footfall_add_test(sensors_tests SOURCES ${sim_tests} LIBS sensors sensors_io)
 
 file(GLOB io_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/velodyne_*_test.cc

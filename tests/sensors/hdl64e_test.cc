@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -21,6 +22,23 @@ using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// The measuring's inline rounding is std::round's: halves away from zero, and
+// the double just below a half (where floor(x + 0.5) rounds up) down.
+TEST(RoundPositiveTest, RoundsAsTheLibraryDoes) {
+  EXPECT_EQ(RoundPositive(0.0), 0);
+  EXPECT_EQ(RoundPositive(0.5), 1);
+  EXPECT_EQ(RoundPositive(std::nextafter(0.5, 0.0)), 0);
+  EXPECT_EQ(RoundPositive(2.5), 3);
+  EXPECT_EQ(RoundPositive(std::nextafter(2.5, 0.0)), 2);
+  EXPECT_EQ(RoundPositive(65534.5), 65535);
+  std::mt19937_64 rng = DeriveRng(7, "round");
+  std::uniform_real_distribution<double> units(0.0, 70000.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double x = units(rng);
+    ASSERT_EQ(RoundPositive(x), std::llround(x)) << x;
+  }
+}
 
 TEST(Hdl64eConfigTest, DefaultsAreValidAndLoadTheShippedTable) {
   const Hdl64eConfig c = ReadYamlText<Hdl64eConfig>("{}");

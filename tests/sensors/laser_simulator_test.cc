@@ -158,5 +158,40 @@ TEST(LaserSimulatorTest, DivergentOutputDoesNotDependOnThreads) {
   ExpectSameWhateverTheThreads(3.0);
 }
 
+// A static sensor keeps each direction's first static hit (StaticHitCache)
+// and a moving one casts every ray afresh: the plaza's sensors, with a tree
+// among the people, once static and once on "trajectories" whose waypoints lie
+// after the run (held at the first: the same poses to the bit), give the same
+// returns. Over 0.6 s, so that the HDL-64E's encoder steps come round again
+// (they repeat every 3 revolutions at 10 Hz) and the LD-A's beams 18 times.
+TEST(LaserSimulatorTest, KeptStaticHitsGiveWhatFreshCastsGive) {
+  Plaza plaza(0.0);
+  TreeConfig tree;
+  tree.center_m = {14, 9};
+  tree.foliage_transmittance = 0.4;
+  plaza.scene.trees.push_back(tree);
+  std::vector<LaserSensor> held = plaza.sensors;
+  for (LaserSensor& sensor : held) {
+    sensor.trajectory = MountTrajectory({{.t_s = 1000.0, .X_WS = sensor.X_WS},
+                                         {.t_s = 1001.0, .X_WS = sensor.X_WS}});
+    sensor.X_WS = Eigen::Isometry3d::Identity();
+  }
+  const auto returns = [&](const std::vector<LaserSensor>& sensors, const std::string& dir) {
+    std::vector<LaserReturn> all;
+    testing::RunPlazaCrowd(plaza.scene, sensors, 20.0, 0.6, 2, dir,
+                           [&](const World&, const LaserSimulator&, const LaserOutput& out) {
+                             for (const LaserReturn* r : AllReturns(out)) all.push_back(*r);
+                           });
+    return all;
+  };
+  const std::vector<LaserReturn> kept = returns(plaza.sensors, "plaza_static");
+  const std::vector<LaserReturn> fresh = returns(held, "plaza_held");
+  testing::ExpectSameReturns(kept, fresh);
+  const auto foliage = std::count_if(kept.begin(), kept.end(), [&](const LaserReturn& r) {
+    return r.label.kind == HitKind::kStatic && r.label.id == 3;
+  });
+  EXPECT_GT(foliage, 1000);
+}
+
 }  // namespace
 }  // namespace footfall
