@@ -131,18 +131,22 @@ TrueHit LaserSimulator::CastDivergent(const Unit& u, const BeamDivergence& beam,
 
 // The scratch of one thread's tile, kept from tile to tile: a tile's rays,
 // poses and hits are too large for a worker's stack.
+// The rays are laid out in the order they are cast in (CastPackets), so that
+// a packet is a run of them, not a copy.
 struct LaserSimulator::TileScratch {
   std::vector<const Firing*> firings;
-  std::vector<SceneRay> rays;
-  std::vector<Eigen::Isometry3d> moving_poses;
+  std::vector<std::uint32_t> slot;  // by firing: its ray's place in the casting order
+  std::vector<Eigen::Isometry3d> moving_poses;  // by firing
+  std::vector<SceneRay> rays;              // in the casting order, as the three below
+  std::vector<std::uint32_t> directions;   // Firing::direction
+  std::vector<int> beams;
   std::vector<TrueHit> hits;
-  std::vector<std::uint32_t> by_laser;  // the tile's firings, laser after laser
 };
 
 // The first static hits of a packet of a static mount's rays: those of the
 // directions kept, the others cast (as a packet of their own: a lane's answer
 // does not depend on the packet) and kept.
-void LaserSimulator::StaticFirstHits(const Unit& u, std::span<const Firing* const> firings,
+void LaserSimulator::StaticFirstHits(const Unit& u, std::span<const std::uint32_t> directions,
                                      std::span<const SceneRay> rays,
                                      std::span<StaticFirstHit> first) const {
   constexpr std::size_t kPacket = LaserScene::kPacket;
@@ -152,7 +156,7 @@ void LaserSimulator::StaticFirstHits(const Unit& u, std::span<const Firing* cons
   std::array<SceneRay, kPacket> missed;
   std::size_t n = 0;
   for (std::size_t j = 0; j < rays.size(); ++j) {
-    const std::size_t d = firings[j]->direction;
+    const std::size_t d = directions[j];
     if (const StaticFirstHit* kept = cache.Find(d)) {
       first[j] = *kept;
       continue;
@@ -193,77 +197,81 @@ void LaserSimulator::CastFirings(const Tile& tile, LaserReturn* returns) const {
   const auto pose = [&](std::size_t i) -> const Eigen::Isometry3d& {
     return moving ? t.moving_poses[i] : sensor.X_WS;
   };
+  const BeamDivergence* beam = u.hdl ? u.hdl->divergence() : nullptr;
+  PacketOrder(u.hdl && !beam, t);
   t.rays.resize(n);
+  t.directions.resize(n);
+  t.beams.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Firing& f = *t.firings[i];
     if (moving) t.moving_poses[i] = sensor.trajectory.PoseAt(f.t_s);
-    SceneRay& ray = t.rays[i];
+    const std::uint32_t s = t.slot[i];
+    SceneRay& ray = t.rays[s];
     ray.origin_W = pose(i) * f.origin_S;
     ray.direction_W = pose(i).linear() * f.direction_S;
     ray.t_s = f.t_s;
     ray.max_distance_m = u.max_distance_m;
     ray.foliage_key = u.foliage_key;
     ray.index = static_cast<std::uint64_t>(f.index);
+    t.directions[s] = f.direction;
+    t.beams[s] = f.beam;
   }
   t.hits.resize(n);
-  if (const BeamDivergence* beam = u.hdl ? u.hdl->divergence() : nullptr) {
-    for (std::size_t i = 0; i < n; ++i) t.hits[i] = CastDivergent(u, *beam, t.rays[i]);
+  if (beam) {
+    for (std::size_t s = 0; s < n; ++s) t.hits[s] = CastDivergent(u, *beam, t.rays[s]);
   } else {
     CastPackets(u, t);
   }
   for (std::size_t i = 0; i < n; ++i) {
     const Firing& f = *t.firings[i];
     const FiringRng rng(u.noise_key, static_cast<std::uint64_t>(f.index));
+    const TrueHit& hit = t.hits[t.slot[i]];
     LaserReturn& r = returns[i];
-    r = u.lda ? u.lda->Measure(f, t.hits[i], rng) : u.hdl->Measure(f, t.hits[i], rng);
+    r = u.lda ? u.lda->Measure(f, hit, rng) : u.hdl->Measure(f, hit, rng);
     if (r.has_return) r.p_W = pose(i) * r.p_S;
   }
 }
 
-// Casts the tile's rays, static scene and visits, in packets of rays that keep
-// together: an HDL-64E's one laser over consecutive columns (0.17 degrees
-// apart at 10 Hz), an LD-A's consecutive beams (0.25 degrees). One column's
-// lasers fan out over 27 degrees of elevation and 19 of azimuth, and cast as
-// packets they were slower on both scenes (docs/benchmarks.md). A lane's
+// The order the tile's firings are cast in (t.slot): an HDL-64E's laser after
+// laser, each in firing order, so that a packet is one laser over consecutive
+// columns (0.17 degrees apart at 10 Hz); otherwise the firing order (an LD-A's
+// consecutive beams, 0.25 degrees apart; a divergent beam is its own packet).
+// One column's lasers fan out over 27 degrees of elevation and 19 of azimuth,
+// and cast as packets they were slower on both scenes (docs/benchmarks.md).
+void LaserSimulator::PacketOrder(bool by_laser, TileScratch& t) {
+  const std::size_t n = t.firings.size();
+  t.slot.resize(n);
+  if (!by_laser) {
+    for (std::size_t i = 0; i < n; ++i) t.slot[i] = static_cast<std::uint32_t>(i);
+    return;
+  }
+  std::array<std::uint32_t, 2 * Hdl64eModel::kLasersPerBlock + 1> first{};
+  for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(t.firings[i]->beam) + 1];
+  for (std::size_t l = 1; l < first.size(); ++l) first[l] += first[l - 1];
+  for (std::size_t i = 0; i < n; ++i) {
+    t.slot[i] = first[static_cast<std::size_t>(t.firings[i]->beam)]++;
+  }
+}
+
+// Casts the tile's rays, static scene and visits, in packets: runs of up to
+// kPacket rays of the casting order, of one laser for an HDL-64E. A lane's
 // answer does not depend on the other lanes (LaserSceneTest), so neither does
 // the output on how packets are formed.
 void LaserSimulator::CastPackets(const Unit& u, TileScratch& t) const {
   constexpr std::size_t kPacket = LaserScene::kPacket;
   const std::size_t n = t.rays.size();
-  t.by_laser.resize(n);
-  if (u.hdl) {
-    std::array<std::uint32_t, 2 * Hdl64eModel::kLasersPerBlock + 1> first{};
-    for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(t.firings[i]->beam) + 1];
-    for (std::size_t l = 1; l < first.size(); ++l) first[l] += first[l - 1];
-    for (std::size_t i = 0; i < n; ++i) {
-      t.by_laser[first[static_cast<std::size_t>(t.firings[i]->beam)]++] =
-          static_cast<std::uint32_t>(i);
-    }
-  } else {
-    for (std::size_t i = 0; i < n; ++i) t.by_laser[i] = static_cast<std::uint32_t>(i);
-  }
-  std::array<const Firing*, kPacket> firings;
-  std::array<SceneRay, kPacket> rays;
   std::array<StaticFirstHit, kPacket> first;
-  std::array<TrueHit, kPacket> hits;
   for (std::size_t k = 0; k < n;) {
-    // A packet: up to kPacket firings of one laser (any beams of an LD-A).
-    std::size_t m = 0;
-    const int beam = t.firings[t.by_laser[k]]->beam;
-    for (; m < kPacket && k + m < n; ++m) {
-      const std::uint32_t i = t.by_laser[k + m];
-      if (u.hdl && t.firings[i]->beam != beam) break;
-      firings[m] = t.firings[i];
-      rays[m] = t.rays[i];
-    }
-    const std::span<const SceneRay> packet(rays.data(), m);
+    std::size_t m = 1;
+    while (m < kPacket && k + m < n && (!u.hdl || t.beams[k + m] == t.beams[k])) ++m;
+    const std::span<const SceneRay> rays(t.rays.data() + k, m);
+    const std::span<StaticFirstHit> firsts(first.data(), m);
     if (u.static_hits) {
-      StaticFirstHits(u, std::span(firings.data(), m), packet, std::span(first.data(), m));
+      StaticFirstHits(u, std::span(t.directions.data() + k, m), rays, firsts);
     } else {
-      scene_.CastStaticFirst(packet, std::span(first.data(), m));
+      scene_.CastStaticFirst(rays, firsts);
     }
-    scene_.CastFrom(packet, std::span(first.data(), m), std::span(hits.data(), m));
-    for (std::size_t j = 0; j < m; ++j) t.hits[t.by_laser[k + j]] = hits[j];
+    scene_.CastFrom(rays, firsts, std::span(t.hits.data() + k, m));
     k += m;
   }
 }

@@ -122,8 +122,9 @@ class LaserSimulator {
   TrueHit CastDivergent(const Unit& unit, const BeamDivergence& beam, const SceneRay& ray) const;
   void CastFirings(const Tile& tile, LaserReturn* returns) const;
   void CastPackets(const Unit& unit, TileScratch& scratch) const;
-  void StaticFirstHits(const Unit& unit, std::span<const Firing* const> firings,
+  void StaticFirstHits(const Unit& unit, std::span<const std::uint32_t> directions,
                        std::span<const SceneRay> rays, std::span<StaticFirstHit> first) const;
+  static void PacketOrder(bool by_laser, TileScratch& scratch);
   LaserScene scene_;
   std::vector<LaserSensor> sensors_;
   std::vector<std::unique_ptr<Unit>> units_;
