@@ -8,6 +8,8 @@
 // every 2.5 ms, labels, noise, intensity); BM_Hdl64ePlain casts the same rays
 // with rtcIntersect1 on the static scene only, nothing else, in the same run,
 // and BM_Hdl64ePlainPacket as the full model casts them there: 16 at a time.
+// BM_Hdl64eEmpty is the whole model in the plaza with nobody in it: the
+// per-ray work of the model against BM_Hdl64ePlain's casting alone.
 // BM_Hdl64eMoving is the whole model on a moving mount (MountTrajectory).
 // BM_Hdl64eDivergent is the whole model with beam divergence on (3 mrad, 7
 // sub-rays per firing); its rays_per_s counts firings, as the others' do.
@@ -47,7 +49,8 @@ SceneConfig BenchScene() {
   return scene;
 }
 
-std::unique_ptr<World> CrowdedPlaza() {
+// The plaza with its four flows, or with nobody (crowded false).
+std::unique_ptr<World> CrowdedPlaza(bool crowded = true) {
   World::Config config = testing::PlazaConfig(1.34, kFlowPerMin);
   for (const auto& [from, to] : {std::pair{"east", "west"}, std::pair{"north", "south"}}) {
     PedestrianFlowConfig flow;
@@ -56,6 +59,7 @@ std::unique_ptr<World> CrowdedPlaza() {
     flow.rate_per_min = kFlowPerMin;
     config.crowd.pedestrian_flows.push_back(flow);
   }
+  if (!crowded) config.crowd.pedestrian_flows.clear();
   auto world = std::make_unique<World>(config, 1, 3600.0, testing::TestDir("bench"));
   for (int k = 0; k <= static_cast<int>(kWarmUpS * 10); ++k) {
     world->AdvanceTo(k * 0.1);
@@ -73,9 +77,9 @@ LaserSensor Lda() {
           .config = LdaConfig{}};
 }
 
-void RunModel(benchmark::State& state, const LaserSensor& sensor) {
+void RunModel(benchmark::State& state, const LaserSensor& sensor, bool crowded = true) {
   const int threads = static_cast<int>(state.range(0));
-  std::unique_ptr<World> world = CrowdedPlaza();
+  std::unique_ptr<World> world = CrowdedPlaza(crowded);
   LaserSimulator lasers(BenchScene(), {sensor}, 1, {.num_threads = threads});
   std::int64_t k = 0;
   double persons = 0;
@@ -100,6 +104,7 @@ void RunModel(benchmark::State& state, const LaserSensor& sensor) {
 }
 
 void BM_Hdl64eFull(benchmark::State& state) { RunModel(state, Hdl()); }
+void BM_Hdl64eEmpty(benchmark::State& state) { RunModel(state, Hdl(), false); }
 // The same sensor on a vehicle shuttling through the crowd at 10 m/s between
 // x = 0 and 20 m, its yaw swinging by 10 degrees on every leg, so that every
 // firing takes a slerp (the worst case of MountTrajectory::PoseAt).
@@ -203,6 +208,7 @@ void BM_Hdl64ePlain(benchmark::State& state) { CastPlain(state, false); }
 void BM_Hdl64ePlainPacket(benchmark::State& state) { CastPlain(state, true); }
 
 BENCHMARK(BM_Hdl64eFull)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Hdl64eEmpty)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hdl64eMoving)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hdl64eDivergent)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hdl64ePlain)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
