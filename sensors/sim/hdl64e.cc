@@ -98,10 +98,14 @@ static double Revolutions(double rate_hz, std::int64_t column) {
          (Hdl64eModel::kPacketsPerSecond * Hdl64eModel::kColumnsPerPacket);
 }
 
-double Hdl64eModel::ColumnRotationDeg(std::int64_t column) const {
+int Hdl64eModel::ColumnRotationStep(std::int64_t column) const {
   const double rev = Revolutions(config_.rotation_rate_hz, column);
   const double hundredths = std::floor((rev - std::floor(rev)) * kRotationSteps);
-  return std::min(hundredths, kRotationSteps - 1.0) / 100.0;
+  return static_cast<int>(std::min(hundredths, kRotationSteps - 1.0));
+}
+
+double Hdl64eModel::ColumnRotationDeg(std::int64_t column) const {
+  return ColumnRotationStep(column) / 100.0;
 }
 
 std::int64_t Hdl64eModel::SweepOfColumn(std::int64_t column) const {
@@ -116,10 +120,10 @@ void Hdl64eModel::FiringsIn(double t_begin_s, double t_end_s, std::vector<Firing
   for (std::int64_t c = first;; ++c) {
     const double t_column_s = ColumnTime(c);
     if (t_column_s >= t_end_s) break;
-    const double rotation_deg = ColumnRotationDeg(c);
+    const int step = ColumnRotationStep(c);
+    const double rotation_deg = step / 100.0;
     // Directions step * 64 + laser (num_directions).
-    const auto column_direction =
-        static_cast<std::uint32_t>(std::lround(rotation_deg * 100.0) * num_lasers());
+    const auto column_direction = static_cast<std::uint32_t>(step * num_lasers());
     // The encoder turns clockwise seen from above.
     const double rotation_rad = rotation_deg * std::numbers::pi / 180.0;
     const Eigen::Matrix3d R = Eigen::AngleAxisd(-rotation_rad, Eigen::Vector3d::UnitZ()).matrix();

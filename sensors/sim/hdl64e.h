@@ -129,8 +129,10 @@ class Hdl64eModel {
   int num_lasers() const { return calibration_.num_lasers(); }
 
   double ColumnTime(std::int64_t column) const;
-  /// Encoder rotation of a column, degrees in [0, 360), multiple of 0.01.
+  /// Encoder rotation of a column, degrees in [0, 360), multiple of 0.01;
+  /// and as the encoder's step, 0 .. kRotationSteps - 1 (degrees x 100).
   double ColumnRotationDeg(std::int64_t column) const;
+  int ColumnRotationStep(std::int64_t column) const;
   /// The revolution (sweep) a column belongs to.
   std::int64_t SweepOfColumn(std::int64_t column) const;
 

@@ -130,9 +130,9 @@ TrueHit LaserSimulator::CastDivergent(const Unit& u, const BeamDivergence& beam,
 }
 
 // The scratch of one thread's tile, kept from tile to tile: a tile's rays,
-// poses and hits are too large for a worker's stack.
-// The rays are laid out in the order they are cast in (CastPackets), so that
-// a packet is a run of them, not a copy.
+// poses and hits are too large for a worker's stack. The rays are laid out in
+// the order they are cast in (PacketOrder), so that a packet is a run of them,
+// not a copy.
 struct LaserSimulator::TileScratch {
   std::vector<const Firing*> firings;
   std::vector<std::uint32_t> slot;  // by firing: its ray's place in the casting order

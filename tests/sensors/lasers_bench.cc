@@ -52,14 +52,17 @@ SceneConfig BenchScene() {
 // The plaza with its four flows, or with nobody (crowded false).
 std::unique_ptr<World> CrowdedPlaza(bool crowded = true) {
   World::Config config = testing::PlazaConfig(1.34, kFlowPerMin);
-  for (const auto& [from, to] : {std::pair{"east", "west"}, std::pair{"north", "south"}}) {
-    PedestrianFlowConfig flow;
-    flow.from = from;
-    flow.to = to;
-    flow.rate_per_min = kFlowPerMin;
-    config.crowd.pedestrian_flows.push_back(flow);
+  if (crowded) {
+    for (const auto& [from, to] : {std::pair{"east", "west"}, std::pair{"north", "south"}}) {
+      PedestrianFlowConfig flow;
+      flow.from = from;
+      flow.to = to;
+      flow.rate_per_min = kFlowPerMin;
+      config.crowd.pedestrian_flows.push_back(flow);
+    }
+  } else {
+    config.crowd.pedestrian_flows.clear();
   }
-  if (!crowded) config.crowd.pedestrian_flows.clear();
   auto world = std::make_unique<World>(config, 1, 3600.0, testing::TestDir("bench"));
   for (int k = 0; k <= static_cast<int>(kWarmUpS * 10); ++k) {
     world->AdvanceTo(k * 0.1);
